@@ -1,0 +1,58 @@
+// Betti numbers of the Rips 2-skeleton by persistence reduction over Z/2
+// (ALGORITHMS.md sections 3.2-3.4).
+#ifndef HOLES3D_CORE_PERSISTENCE_H
+#define HOLES3D_CORE_PERSISTENCE_H
+
+#include <holes3d/core/rips_complex_2.h>
+#include <holes3d/core/types.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace holes3d {
+
+/// A positive edge killed by a negative triangle.
+struct Persistence_pair
+{
+  Edge_id edge;
+  Triangle_key triangle;
+
+  friend bool operator==(const Persistence_pair& a, const Persistence_pair& b)
+  {
+    return a.edge == b.edge && a.triangle == b.triangle;
+  }
+};
+
+enum class Reduction {
+  /// The thesis' reduction (Edelsbrunner-Letscher-Zomorodian): every triangle in filtration
+  /// order, its positive edges reduced against the table of stored cycles. Memory and time grow
+  /// with the triangle count; the reference for the optimised path.
+  plain,
+  /// Same pairs, computed by the dual (cohomology) reduction with clearing of forest edges and
+  /// apparent pairs, triangles enumerated on demand (see persistence.cpp).
+  optimised
+};
+
+struct Persistence
+{
+  std::size_t betti_0 = 0;
+  std::size_t betti_1 = 0;
+  /// Negative edges: the minimum spanning forest of the complex (union-find in filtration
+  /// order), ascending.
+  std::vector<Edge_id> forest_edges;
+  /// (edge, triangle) pairs, sorted by edge.
+  std::vector<Persistence_pair> pairs;
+  /// Unpaired positive edges, ascending: one per independent 1-cycle at epsilon.
+  std::vector<Edge_id> essential_edges;
+  /// Positive triangles (they create 2-cycles of the 2-skeleton).
+  std::size_t positive_triangles = 0;
+  std::size_t number_of_triangles = 0;
+};
+
+Persistence compute_persistence(const Rips_complex_2& complex,
+                                Reduction reduction = Reduction::optimised,
+                                Execution execution = Execution::sequential);
+
+} // namespace holes3d
+
+#endif // HOLES3D_CORE_PERSISTENCE_H

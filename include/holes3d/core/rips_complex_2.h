@@ -1,0 +1,168 @@
+// The Vietoris-Rips 2-skeleton at scale epsilon with the length-ordered filtration
+// (ALGORITHMS.md section 3.1).
+#ifndef HOLES3D_CORE_RIPS_COMPLEX_2_H
+#define HOLES3D_CORE_RIPS_COMPLEX_2_H
+
+#include <holes3d/core/neighborhood_graph.h>
+#include <holes3d/core/types.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace holes3d {
+
+/// An edge {u, v}, u < v, of length at most epsilon.
+struct Rips_edge
+{
+  Point_id u;
+  Point_id v;
+  double length;
+};
+
+/// A triangle named by its longest edge in filtration order and the vertex opposite it.
+/// Triangles are ordered by (max_edge, apex): by their longest edge, ties by the third vertex,
+/// which is the lexicographic order of their sorted vertex triples.
+struct Triangle_key
+{
+  Edge_id max_edge;
+  Point_id apex;
+
+  friend bool operator<(const Triangle_key& a, const Triangle_key& b)
+  {
+    return a.max_edge != b.max_edge ? a.max_edge < b.max_edge : a.apex < b.apex;
+  }
+  friend bool operator==(const Triangle_key& a, const Triangle_key& b)
+  {
+    return a.max_edge == b.max_edge && a.apex == b.apex;
+  }
+  friend bool operator!=(const Triangle_key& a, const Triangle_key& b) { return !(a == b); }
+};
+
+/// A triangle with its three edges, youngest first: edges[0] == key.max_edge.
+struct Rips_triangle
+{
+  Triangle_key key;
+  std::array<Edge_id, 3> edges;
+};
+
+/// Vertices are the points; edges are the pairs at distance <= epsilon, numbered in filtration
+/// order (length, then u, then v); triangles are the 3-cliques, never stored: they are
+/// enumerated from their longest edge on demand, which keeps memory linear in the edges.
+class Rips_complex_2
+{
+public:
+  Rips_complex_2() = default;
+
+  double epsilon() const { return epsilon_; }
+  std::size_t number_of_vertices() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  std::size_t number_of_edges() const { return edges_.size(); }
+  /// Edges in filtration order: edges()[e] is edge e.
+  const std::vector<Rips_edge>& edges() const { return edges_; }
+
+  /// The neighbours of p in the complex, sorted by id, and the ids of the connecting edges.
+  Id_range<Point_id> neighbors(Point_id p) const
+  {
+    return {adjacent_.data() + offsets_[p], adjacent_.data() + offsets_[p + 1]};
+  }
+  Id_range<Edge_id> incident_edges(Point_id p) const
+  {
+    return {incident_.data() + offsets_[p], incident_.data() + offsets_[p + 1]};
+  }
+  /// The edge {u, v} if it is in the complex.
+  std::optional<Edge_id> find_edge(Point_id u, Point_id v) const;
+
+  /// Calls f(apex) for each triangle whose longest edge is e, in increasing apex order.
+  template <class Function>
+  void for_each_triangle_with_max_edge(Edge_id e, Function f) const;
+  /// Calls f(Rips_triangle) for each triangle that contains edge e (its coboundary), in no
+  /// particular order.
+  template <class Function>
+  void for_each_coface(Edge_id e, Function f) const;
+
+  /// The three edges of a triangle, youngest first.
+  Rips_triangle triangle(const Triangle_key& key) const;
+
+  /// Number of triangles (enumerates them all).
+  std::size_t count_triangles(Execution execution = Execution::sequential) const;
+  /// All triangles in filtration order; memory grows with the triangle count, so this is for
+  /// the plain reduction and for tests on small complexes.
+  std::vector<Rips_triangle> triangles_in_filtration_order() const;
+
+  friend Rips_complex_2 build_rips_complex_2(const Point_coordinates&, const Neighborhood_graph&,
+                                             double, Execution);
+
+private:
+  double epsilon_ = 0;
+  std::vector<Rips_edge> edges_;
+  std::vector<std::size_t> offsets_;
+  std::vector<Point_id> adjacent_;
+  std::vector<Edge_id> incident_;
+};
+
+/// The Rips 2-skeleton at `epsilon`: the edges of `graph` not longer than epsilon.
+/// `graph` must contain every pair at distance <= epsilon (the k-epsilon-NN graph built with
+/// the same or a larger radius does).
+/// \throws std::invalid_argument if epsilon is not positive and finite or sizes disagree.
+Rips_complex_2 build_rips_complex_2(const Point_coordinates& points, const Neighborhood_graph& graph,
+                                    double epsilon, Execution execution = Execution::sequential);
+
+// ---------------------------------------------------------------- inline definitions
+
+template <class Function>
+void Rips_complex_2::for_each_triangle_with_max_edge(Edge_id e, Function f) const
+{
+  const Rips_edge& edge = edges_[e];
+  // Merge the two sorted neighbour rows; a common neighbour w closes a triangle whose longest
+  // edge is e iff both other edges are older than e.
+  const Point_id* a = adjacent_.data() + offsets_[edge.u];
+  const Point_id* a_end = adjacent_.data() + offsets_[edge.u + 1];
+  const Edge_id* a_edge = incident_.data() + offsets_[edge.u];
+  const Point_id* b = adjacent_.data() + offsets_[edge.v];
+  const Point_id* b_end = adjacent_.data() + offsets_[edge.v + 1];
+  const Edge_id* b_edge = incident_.data() + offsets_[edge.v];
+  while (a != a_end && b != b_end) {
+    if (*a < *b) {
+      ++a, ++a_edge;
+    } else if (*b < *a) {
+      ++b, ++b_edge;
+    } else {
+      if (*a_edge < e && *b_edge < e)
+        f(*a);
+      ++a, ++a_edge, ++b, ++b_edge;
+    }
+  }
+}
+
+template <class Function>
+void Rips_complex_2::for_each_coface(Edge_id e, Function f) const
+{
+  const Rips_edge& edge = edges_[e];
+  const Point_id* a = adjacent_.data() + offsets_[edge.u];
+  const Point_id* a_end = adjacent_.data() + offsets_[edge.u + 1];
+  const Edge_id* a_edge = incident_.data() + offsets_[edge.u];
+  const Point_id* b = adjacent_.data() + offsets_[edge.v];
+  const Point_id* b_end = adjacent_.data() + offsets_[edge.v + 1];
+  const Edge_id* b_edge = incident_.data() + offsets_[edge.v];
+  while (a != a_end && b != b_end) {
+    if (*a < *b) {
+      ++a, ++a_edge;
+    } else if (*b < *a) {
+      ++b, ++b_edge;
+    } else {
+      std::array<Edge_id, 3> ids = {e, *a_edge, *b_edge};
+      std::sort(ids.begin(), ids.end(), [](Edge_id x, Edge_id y) { return x > y; });
+      const Rips_edge& longest = edges_[ids[0]];
+      const Point_id w = *a;
+      const auto off_longest = [&](Point_id x) { return x != longest.u && x != longest.v; };
+      const Point_id apex = off_longest(w) ? w : off_longest(edge.u) ? edge.u : edge.v;
+      f(Rips_triangle{Triangle_key{ids[0], apex}, ids});
+      ++a, ++a_edge, ++b, ++b_edge;
+    }
+  }
+}
+
+} // namespace holes3d
+
+#endif // HOLES3D_CORE_RIPS_COMPLEX_2_H

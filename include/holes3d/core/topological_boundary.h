@@ -1,0 +1,47 @@
+// Initial boundaries and minimal 1-cycles of the essential edges (ALGORITHMS.md 3.5-3.6).
+#ifndef HOLES3D_CORE_TOPOLOGICAL_BOUNDARY_H
+#define HOLES3D_CORE_TOPOLOGICAL_BOUNDARY_H
+
+#include <holes3d/core/persistence.h>
+#include <holes3d/core/rips_complex_2.h>
+#include <holes3d/core/types.h>
+
+#include <array>
+#include <vector>
+
+namespace holes3d {
+
+/// The boundaries the topology gives for one essential edge.
+struct Topological_boundary
+{
+  /// The essential edge (u, v) the cycle comes from.
+  Edge_id essential_edge;
+  /// B_initial: the forest path u -> v, closed by the edge (u, v); vertices in loop order.
+  std::vector<Point_id> initial;
+  /// Points whose projection on the fitted plane lies inside the projected B_initial, sorted.
+  std::vector<Point_id> interior;
+  /// B_min: the shortest cycle of the region graph (complex edges among initial + interior)
+  /// winding once around the hole centre; vertices in loop order. Empty when not a hole.
+  std::vector<Point_id> minimal;
+  /// Least-squares plane of B_initial: a point on it and its unit normal.
+  std::array<double, 3> plane_point{};
+  std::array<double, 3> plane_normal{};
+  /// The hole centre (largest empty circle inside the polygon), in 3D on the plane.
+  std::array<double, 3> centre{};
+  /// Radius of that empty circle; 0 when the polygon's interior is full of data.
+  double empty_radius = 0;
+  /// False when no empty circle exists inside the polygon: a handle or tunnel loop (section 6).
+  bool is_hole = false;
+};
+
+/// B_initial, P_interior and B_min for every essential edge of `persistence`, in the order of
+/// persistence.essential_edges. Geometric decisions (point in polygon, ray crossings) use
+/// CGAL's exact predicates on the projected coordinates.
+std::vector<Topological_boundary>
+extract_topological_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
+                               const Persistence& persistence,
+                               Execution execution = Execution::sequential);
+
+} // namespace holes3d
+
+#endif // HOLES3D_CORE_TOPOLOGICAL_BOUNDARY_H

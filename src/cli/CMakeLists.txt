@@ -1,0 +1,7 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+file(GLOB HOLES3D_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(holes3d_cli ${HOLES3D_CLI_SOURCES})
+set_target_properties(holes3d_cli PROPERTIES OUTPUT_NAME holes3d RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(holes3d_cli PRIVATE holes3d holes3d_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+install(TARGETS holes3d_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
