@@ -23,8 +23,7 @@ public:
   std::size_t number_of_points() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   /// Each undirected edge counted once.
   std::size_t number_of_edges() const { return neighbors_.size() / 2; }
-  Id_range<Point_id> neighbors(Point_id p) const
-  {
+  Id_range<Point_id> neighbors(Point_id p) const {
     return {neighbors_.data() + offsets_[p], neighbors_.data() + offsets_[p + 1]};
   }
   const std::vector<std::size_t>& offsets() const { return offsets_; }
@@ -67,7 +66,8 @@ struct Neighborhood
 /// function of the coordinates alone, whatever the thread count.
 /// \throws std::invalid_argument if k == 0, epsilon < 0 or not finite, epsilon_factor <= 0,
 ///         or fewer than 2 points.
-Neighborhood build_neighborhood(const Point_coordinates& points, const Neighborhood_options& options,
+Neighborhood build_neighborhood(const Point_coordinates& points,
+                                const Neighborhood_options& options,
                                 Execution execution = Execution::sequential);
 
 } // namespace holes3d

@@ -1,0 +1,177 @@
+#include <holes3d/core/neighborhood_graph.h>
+
+#include "parallel_for.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/property_map.h>
+
+#include <boost/iterator/counting_iterator.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace holes3d {
+
+Neighborhood_graph::Neighborhood_graph(std::vector<std::size_t> offsets,
+                                       std::vector<Point_id> neighbors)
+    : offsets_(std::move(offsets)), neighbors_(std::move(neighbors)) {
+  if (offsets_.empty() || offsets_.front() != 0 || offsets_.back() != neighbors_.size())
+    throw std::invalid_argument("Neighborhood_graph: offsets do not describe the neighbour array");
+}
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_3 = Kernel::Point_3;
+using Point_map = CGAL::Pointer_property_map<Point_3>::const_type;
+using Traits = CGAL::Search_traits_adapter<Point_id, Point_map, CGAL::Search_traits_3<Kernel>>;
+using K_neighbor_search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+using Tree = K_neighbor_search::Tree;
+using Fuzzy_sphere = CGAL::Fuzzy_sphere<Traits>;
+
+// The number of nearest points (the query itself included) that CGAL's compute_average_spacing
+// averages over for its default of 6 neighbours.
+constexpr std::size_t spacing_neighbors = 6;
+
+double squared_distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+void check_options(const Point_coordinates& points, const Neighborhood_options& options) {
+  if (points.size() < 2)
+    throw std::invalid_argument("build_neighborhood: needs at least 2 points, got " +
+                                std::to_string(points.size()));
+  if (points.size() > std::size_t(std::numeric_limits<Point_id>::max()))
+    throw std::invalid_argument("build_neighborhood: too many points for 32-bit ids");
+  if (options.k == 0)
+    throw std::invalid_argument("build_neighborhood: k must be at least 1");
+  if (!(options.epsilon >= 0) || !std::isfinite(options.epsilon))
+    throw std::invalid_argument("build_neighborhood: epsilon must be finite and >= 0, got " +
+                                std::to_string(options.epsilon));
+  if (!(options.epsilon_factor > 0) || !std::isfinite(options.epsilon_factor))
+    throw std::invalid_argument("build_neighborhood: epsilon_factor must be finite and > 0, got " +
+                                std::to_string(options.epsilon_factor));
+}
+
+} // namespace
+
+Neighborhood build_neighborhood(const Point_coordinates& points,
+                                const Neighborhood_options& options, Execution execution) {
+  check_options(points, options);
+  const std::size_t n = points.size();
+  const std::size_t k = std::min(options.k, n - 1);
+
+  std::vector<Point_3> cgal_points;
+  cgal_points.reserve(n);
+  for (const auto& p : points)
+    cgal_points.emplace_back(p[0], p[1], p[2]);
+  const Point_map point_map(cgal_points.data());
+  Tree tree(boost::counting_iterator<Point_id>(0),
+            boost::counting_iterator<Point_id>(static_cast<Point_id>(n)), Tree::Splitter(),
+            Traits(point_map));
+  tree.build(); // before the concurrent queries: the tree builds lazily otherwise
+  const K_neighbor_search::Distance distance(point_map);
+
+  // Pass 1: the k-th nearest distance (for N_k) and the per-point spacing (CGAL's definition).
+  const std::size_t knn = std::max(k, spacing_neighbors) + 1;
+  std::vector<double> kth_distance(n), spacing(n);
+  internal::parallel_for(n, execution, [&](std::size_t i) {
+    K_neighbor_search search(tree, cgal_points[i], static_cast<unsigned int>(knn), 0, true,
+                             distance);
+    // CGAL reports equal distances in an unspecified order; only the distances are used here.
+    std::size_t rank = 0;
+    double sum = 0;
+    double kth = 0;
+    for (const auto& found : search) {
+      const double d = std::sqrt(found.second);
+      if (rank <= spacing_neighbors)
+        sum += d;
+      if (rank == k)
+        kth = d; // rank 0 is the point itself (or a duplicate of it)
+      ++rank;
+    }
+    spacing[i] = sum / static_cast<double>(std::min(rank, spacing_neighbors + 1));
+    kth_distance[i] = kth;
+  });
+  double spacing_sum = 0;
+  for (double s : spacing)
+    spacing_sum += s;
+
+  Neighborhood result;
+  result.scale.average_spacing = spacing_sum / static_cast<double>(n);
+  result.scale.k = k;
+  result.scale.epsilon =
+      options.epsilon > 0 ? options.epsilon : options.epsilon_factor * result.scale.average_spacing;
+  const double epsilon = result.scale.epsilon;
+
+  // Pass 2: N_eps(p) u N_k(p), the k nearest taken in (distance, id) order so that ties do not
+  // depend on the tree. The search radius is widened a little; exact membership is decided on
+  // our own squared distances.
+  std::vector<std::vector<Point_id>> rows(n);
+  internal::parallel_for(n, execution, [&](std::size_t i) {
+    const double radius = std::max(epsilon, kth_distance[i]);
+    std::vector<Point_id> candidates;
+    tree.search(std::back_inserter(candidates),
+                Fuzzy_sphere(cgal_points[i], radius * (1 + 1e-9) + 1e-300, 0, Traits(point_map)));
+    std::vector<std::pair<double, Point_id>> by_distance;
+    by_distance.reserve(candidates.size());
+    for (Point_id q : candidates)
+      if (q != i)
+        by_distance.emplace_back(squared_distance(points[i], points[q]), q);
+    std::sort(by_distance.begin(), by_distance.end());
+    const double epsilon2 = epsilon * epsilon;
+    std::vector<Point_id>& row = rows[i];
+    for (std::size_t r = 0; r < by_distance.size(); ++r)
+      if (r < k || by_distance[r].first <= epsilon2)
+        row.push_back(by_distance[r].second);
+    std::sort(row.begin(), row.end());
+  });
+
+  // Symmetrise: q in row p or p in row q. Count, then fill, then sort and deduplicate each row.
+  std::vector<std::size_t> degree(n, 0);
+  for (std::size_t p = 0; p < n; ++p)
+    for (Point_id q : rows[p]) {
+      ++degree[p];
+      ++degree[q];
+    }
+  std::vector<std::size_t> offsets(n + 1, 0);
+  for (std::size_t p = 0; p < n; ++p)
+    offsets[p + 1] = offsets[p] + degree[p];
+  std::vector<Point_id> neighbors(offsets[n]);
+  std::vector<std::size_t> cursor(offsets.begin(), offsets.end() - 1);
+  for (std::size_t p = 0; p < n; ++p)
+    for (Point_id q : rows[p]) {
+      neighbors[cursor[p]++] = q;
+      neighbors[cursor[q]++] = static_cast<Point_id>(p);
+    }
+  rows = {};
+  std::vector<std::size_t> unique_size(n);
+  internal::parallel_for(n, execution, [&](std::size_t p) {
+    auto first = neighbors.begin() + static_cast<std::ptrdiff_t>(offsets[p]);
+    auto last = neighbors.begin() + static_cast<std::ptrdiff_t>(offsets[p + 1]);
+    std::sort(first, last);
+    unique_size[p] = static_cast<std::size_t>(std::unique(first, last) - first);
+  });
+  std::vector<std::size_t> compact_offsets(n + 1, 0);
+  for (std::size_t p = 0; p < n; ++p)
+    compact_offsets[p + 1] = compact_offsets[p] + unique_size[p];
+  std::vector<Point_id> compact(compact_offsets[n]);
+  internal::parallel_for(n, execution, [&](std::size_t p) {
+    std::copy_n(neighbors.begin() + static_cast<std::ptrdiff_t>(offsets[p]), unique_size[p],
+                compact.begin() + static_cast<std::ptrdiff_t>(compact_offsets[p]));
+  });
+  result.graph = Neighborhood_graph(std::move(compact_offsets), std::move(compact));
+  return result;
+}
+
+} // namespace holes3d

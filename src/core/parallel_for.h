@@ -1,0 +1,37 @@
+// A loop over [0, n) that runs on TBB when asked and available. Bodies write disjoint slots, so
+// the result does not depend on the schedule.
+#ifndef HOLES3D_SRC_CORE_PARALLEL_FOR_H
+#define HOLES3D_SRC_CORE_PARALLEL_FOR_H
+
+#include <holes3d/core/types.h>
+
+#include <cstddef>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+namespace holes3d::internal {
+
+template <class Body>
+void parallel_for(std::size_t n, Execution execution, const Body& body) {
+#ifdef CGAL_LINKED_WITH_TBB
+  if (execution == Execution::parallel) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i != range.end(); ++i)
+                          body(i);
+                      });
+    return;
+  }
+#else
+  (void)execution;
+#endif
+  for (std::size_t i = 0; i < n; ++i)
+    body(i);
+}
+
+} // namespace holes3d::internal
+
+#endif // HOLES3D_SRC_CORE_PARALLEL_FOR_H

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(holes3d_consumer LANGUAGES CXX)
+find_package(holes3d REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE holes3d::holes3d)
