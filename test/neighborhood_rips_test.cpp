@@ -18,7 +18,8 @@ using namespace holes3d;
 
 namespace {
 
-Point_coordinates random_cloud(std::size_t n, std::uint64_t seed) {
+Point_coordinates random_cloud(std::size_t n, std::uint64_t seed)
+{
   test::Random random(seed);
   Point_coordinates points(n);
   for (auto& p : points)
@@ -26,7 +27,8 @@ Point_coordinates random_cloud(std::size_t n, std::uint64_t seed) {
   return points;
 }
 
-double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
@@ -34,7 +36,8 @@ double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) 
 } // namespace
 
 TEST_CASE("build_neighborhood: average spacing equals CGAL's compute_average_spacing",
-          "[core][neighborhood]") {
+          "[core][neighborhood]")
+{
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   const Point_coordinates points = random_cloud(500, 7);
   std::vector<Kernel::Point_3> cgal_points;
@@ -48,7 +51,8 @@ TEST_CASE("build_neighborhood: average spacing equals CGAL's compute_average_spa
 }
 
 TEST_CASE("build_neighborhood: symmetric union of k nearest and epsilon ball",
-          "[core][neighborhood]") {
+          "[core][neighborhood]")
+{
   const Point_coordinates points = random_cloud(400, 3);
   Neighborhood_options options;
   options.k = 5;
@@ -81,7 +85,8 @@ TEST_CASE("build_neighborhood: symmetric union of k nearest and epsilon ball",
 }
 
 TEST_CASE("build_neighborhood: ties in the k-th distance go to the smaller id",
-          "[core][neighborhood]") {
+          "[core][neighborhood]")
+{
   // A centre with four arms at distance 1 (ids 1-4), each arm with a partner 0.5 further out
   // (ids 5-8), so an arm's nearest point is its partner and the centre's four nearest tie.
   const Point_coordinates points = {{0, 0, 0},   {1, 0, 0},   {0, 1, 0},    {-1, 0, 0},  {0, -1, 0},
@@ -97,7 +102,8 @@ TEST_CASE("build_neighborhood: ties in the k-th distance go to the smaller id",
 }
 
 TEST_CASE("build_neighborhood: duplicate points are neighbours at distance 0",
-          "[core][neighborhood]") {
+          "[core][neighborhood]")
+{
   Point_coordinates points = random_cloud(50, 4);
   points.push_back(points[10]);
   const Neighborhood neighborhood = build_neighborhood(points, {});
@@ -106,7 +112,8 @@ TEST_CASE("build_neighborhood: duplicate points are neighbours at distance 0",
   CHECK(std::find(row.begin(), row.end(), Point_id(10)) == row.end());
 }
 
-TEST_CASE("build_neighborhood: rejects bad arguments", "[core][neighborhood]") {
+TEST_CASE("build_neighborhood: rejects bad arguments", "[core][neighborhood]")
+{
   const Point_coordinates points = random_cloud(10, 1);
   Neighborhood_options options;
   options.k = 0;
@@ -120,7 +127,8 @@ TEST_CASE("build_neighborhood: rejects bad arguments", "[core][neighborhood]") {
 }
 
 TEST_CASE("build_neighborhood: sequential and parallel give identical graphs",
-          "[core][neighborhood][determinism]") {
+          "[core][neighborhood][determinism]")
+{
   const Point_coordinates points = random_cloud(3000, 11);
   const Neighborhood a = build_neighborhood(points, {}, Execution::sequential);
   const Neighborhood b = build_neighborhood(points, {}, Execution::parallel);
@@ -129,7 +137,8 @@ TEST_CASE("build_neighborhood: sequential and parallel give identical graphs",
   CHECK(a.scale.average_spacing == b.scale.average_spacing);
 }
 
-TEST_CASE("build_rips_complex_2: edges and triangles equal brute force", "[core][rips]") {
+TEST_CASE("build_rips_complex_2: edges and triangles equal brute force", "[core][rips]")
+{
   const Point_coordinates points = random_cloud(300, 5);
   const Neighborhood neighborhood = build_neighborhood(points, {});
   const double epsilon = neighborhood.scale.epsilon;
@@ -183,7 +192,8 @@ TEST_CASE("build_rips_complex_2: edges and triangles equal brute force", "[core]
 }
 
 TEST_CASE("build_rips_complex_2: sequential and parallel give identical complexes",
-          "[core][rips][determinism]") {
+          "[core][rips][determinism]")
+{
   const Point_coordinates points = random_cloud(3000, 13);
   const Neighborhood neighborhood = build_neighborhood(points, {});
   const Rips_complex_2 a = build_rips_complex_2(points, neighborhood.graph,
@@ -202,7 +212,8 @@ TEST_CASE("build_rips_complex_2: sequential and parallel give identical complexe
   }
 }
 
-TEST_CASE("build_rips_complex_2: rejects bad arguments", "[core][rips]") {
+TEST_CASE("build_rips_complex_2: rejects bad arguments", "[core][rips]")
+{
   const Point_coordinates points = random_cloud(20, 2);
   const Neighborhood neighborhood = build_neighborhood(points, {});
   CHECK_THROWS_AS(build_rips_complex_2(points, neighborhood.graph, 0.0), std::invalid_argument);

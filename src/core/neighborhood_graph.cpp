@@ -23,7 +23,8 @@ namespace holes3d {
 
 Neighborhood_graph::Neighborhood_graph(std::vector<std::size_t> offsets,
                                        std::vector<Point_id> neighbors)
-    : offsets_(std::move(offsets)), neighbors_(std::move(neighbors)) {
+    : offsets_(std::move(offsets)), neighbors_(std::move(neighbors))
+{
   if (offsets_.empty() || offsets_.front() != 0 || offsets_.back() != neighbors_.size())
     throw std::invalid_argument("Neighborhood_graph: offsets do not describe the neighbour array");
 }
@@ -42,12 +43,14 @@ using Fuzzy_sphere = CGAL::Fuzzy_sphere<Traits>;
 // averages over for its default of 6 neighbours.
 constexpr std::size_t spacing_neighbors = 6;
 
-double squared_distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+double squared_distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
   const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
   return dx * dx + dy * dy + dz * dz;
 }
 
-void check_options(const Point_coordinates& points, const Neighborhood_options& options) {
+void check_options(const Point_coordinates& points, const Neighborhood_options& options)
+{
   if (points.size() < 2)
     throw std::invalid_argument("build_neighborhood: needs at least 2 points, got " +
                                 std::to_string(points.size()));
@@ -66,7 +69,8 @@ void check_options(const Point_coordinates& points, const Neighborhood_options& 
 } // namespace
 
 Neighborhood build_neighborhood(const Point_coordinates& points,
-                                const Neighborhood_options& options, Execution execution) {
+                                const Neighborhood_options& options, Execution execution)
+{
   check_options(points, options);
   const std::size_t n = points.size();
   const std::size_t k = std::min(options.k, n - 1);

@@ -15,7 +15,8 @@
 namespace holes3d::internal {
 
 template <class Body>
-void parallel_for(std::size_t n, Execution execution, const Body& body) {
+void parallel_for(std::size_t n, Execution execution, const Body& body)
+{
 #ifdef CGAL_LINKED_WITH_TBB
   if (execution == Execution::parallel) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),

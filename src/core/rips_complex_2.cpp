@@ -18,7 +18,8 @@ namespace holes3d {
 
 namespace {
 
-bool filtration_less(const Rips_edge& a, const Rips_edge& b) {
+bool filtration_less(const Rips_edge& a, const Rips_edge& b)
+{
   return std::tie(a.length, a.u, a.v) < std::tie(b.length, b.u, b.v);
 }
 
@@ -26,7 +27,8 @@ bool filtration_less(const Rips_edge& a, const Rips_edge& b) {
 
 Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
                                     const Neighborhood_graph& graph, double epsilon,
-                                    Execution execution) {
+                                    Execution execution)
+{
   if (!(epsilon > 0) || !std::isfinite(epsilon))
     throw std::invalid_argument("build_rips_complex_2: epsilon must be positive and finite, got " +
                                 std::to_string(epsilon));
@@ -110,7 +112,8 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
   return complex;
 }
 
-std::optional<Edge_id> Rips_complex_2::find_edge(Point_id u, Point_id v) const {
+std::optional<Edge_id> Rips_complex_2::find_edge(Point_id u, Point_id v) const
+{
   if (u >= number_of_vertices() || v >= number_of_vertices())
     return std::nullopt;
   const Id_range<Point_id> row = neighbors(u);
@@ -120,7 +123,8 @@ std::optional<Edge_id> Rips_complex_2::find_edge(Point_id u, Point_id v) const {
   return incident_[offsets_[u] + static_cast<std::size_t>(found - row.begin())];
 }
 
-Rips_triangle Rips_complex_2::triangle(const Triangle_key& key) const {
+Rips_triangle Rips_complex_2::triangle(const Triangle_key& key) const
+{
   const Rips_edge& longest = edges_[key.max_edge];
   const std::optional<Edge_id> a = find_edge(longest.u, key.apex);
   const std::optional<Edge_id> b = find_edge(longest.v, key.apex);
@@ -131,7 +135,8 @@ Rips_triangle Rips_complex_2::triangle(const Triangle_key& key) const {
   return Rips_triangle{key, ids};
 }
 
-std::size_t Rips_complex_2::count_triangles(Execution execution) const {
+std::size_t Rips_complex_2::count_triangles(Execution execution) const
+{
   std::vector<std::size_t> per_edge(edges_.size(), 0);
   internal::parallel_for(edges_.size(), execution, [&](std::size_t e) {
     std::size_t c = 0;
@@ -141,7 +146,8 @@ std::size_t Rips_complex_2::count_triangles(Execution execution) const {
   return std::accumulate(per_edge.begin(), per_edge.end(), std::size_t(0));
 }
 
-std::vector<Rips_triangle> Rips_complex_2::triangles_in_filtration_order() const {
+std::vector<Rips_triangle> Rips_complex_2::triangles_in_filtration_order() const
+{
   std::vector<Rips_triangle> triangles;
   for (std::size_t e = 0; e < edges_.size(); ++e)
     for_each_triangle_with_max_edge(static_cast<Edge_id>(e), [&](Point_id apex) {

@@ -23,7 +23,8 @@ public:
   std::size_t number_of_points() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   /// Each undirected edge counted once.
   std::size_t number_of_edges() const { return neighbors_.size() / 2; }
-  Id_range<Point_id> neighbors(Point_id p) const {
+  Id_range<Point_id> neighbors(Point_id p) const
+  {
     return {neighbors_.data() + offsets_[p], neighbors_.data() + offsets_[p + 1]};
   }
   const std::vector<std::size_t>& offsets() const { return offsets_; }

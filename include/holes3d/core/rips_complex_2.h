@@ -29,10 +29,12 @@ struct Triangle_key
   Edge_id max_edge;
   Point_id apex;
 
-  friend bool operator<(const Triangle_key& a, const Triangle_key& b) {
+  friend bool operator<(const Triangle_key& a, const Triangle_key& b)
+  {
     return a.max_edge != b.max_edge ? a.max_edge < b.max_edge : a.apex < b.apex;
   }
-  friend bool operator==(const Triangle_key& a, const Triangle_key& b) {
+  friend bool operator==(const Triangle_key& a, const Triangle_key& b)
+  {
     return a.max_edge == b.max_edge && a.apex == b.apex;
   }
   friend bool operator!=(const Triangle_key& a, const Triangle_key& b) { return !(a == b); }
@@ -60,10 +62,12 @@ public:
   const std::vector<Rips_edge>& edges() const { return edges_; }
 
   /// The neighbours of p in the complex, sorted by id, and the ids of the connecting edges.
-  Id_range<Point_id> neighbors(Point_id p) const {
+  Id_range<Point_id> neighbors(Point_id p) const
+  {
     return {adjacent_.data() + offsets_[p], adjacent_.data() + offsets_[p + 1]};
   }
-  Id_range<Edge_id> incident_edges(Point_id p) const {
+  Id_range<Edge_id> incident_edges(Point_id p) const
+  {
     return {incident_.data() + offsets_[p], incident_.data() + offsets_[p + 1]};
   }
   /// The edge {u, v} if it is in the complex.
@@ -108,7 +112,8 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
 // ---------------------------------------------------------------- inline definitions
 
 template <class Function>
-void Rips_complex_2::for_each_triangle_with_max_edge(Edge_id e, Function f) const {
+void Rips_complex_2::for_each_triangle_with_max_edge(Edge_id e, Function f) const
+{
   const Rips_edge& edge = edges_[e];
   // Merge the two sorted neighbour rows; a common neighbour w closes a triangle whose longest
   // edge is e iff both other edges are older than e.
@@ -132,7 +137,8 @@ void Rips_complex_2::for_each_triangle_with_max_edge(Edge_id e, Function f) cons
 }
 
 template <class Function>
-void Rips_complex_2::for_each_coface(Edge_id e, Function f) const {
+void Rips_complex_2::for_each_coface(Edge_id e, Function f) const
+{
   const Rips_edge& edge = edges_[e];
   const Point_id* a = adjacent_.data() + offsets_[edge.u];
   const Point_id* a_end = adjacent_.data() + offsets_[edge.u + 1];
