@@ -42,6 +42,9 @@ add_library(holes3d
   src/core/rips_complex_2.cpp
   src/core/persistence.cpp
   src/core/topological_boundary.cpp
+  src/core/io.cpp
+  src/core/normals.cpp
+  src/core/boundary_criteria.cpp
 )
 add_library(holes3d::holes3d ALIAS holes3d)
 target_include_directories(holes3d PUBLIC

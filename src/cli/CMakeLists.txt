@@ -4,4 +4,5 @@ file(GLOB HOLES3D_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_executable(holes3d_cli ${HOLES3D_CLI_SOURCES})
 set_target_properties(holes3d_cli PROPERTIES OUTPUT_NAME holes3d RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(holes3d_cli PRIVATE holes3d holes3d_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(holes3d_cli PRIVATE HOLES3D_VERSION="${PROJECT_VERSION}")
 install(TARGETS holes3d_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -86,26 +86,19 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
   tree.build(); // before the concurrent queries: the tree builds lazily otherwise
   const K_neighbor_search::Distance distance(point_map);
 
-  // Pass 1: the k-th nearest distance (for N_k) and the per-point spacing (CGAL's definition).
-  const std::size_t knn = std::max(k, spacing_neighbors) + 1;
-  std::vector<double> kth_distance(n), spacing(n);
+  // Pass 1: the per-point spacing, CGAL's definition (the mean over the 7 nearest points, the
+  // query itself included).
+  std::vector<double> spacing(n);
   internal::parallel_for(n, execution, [&](std::size_t i) {
-    K_neighbor_search search(tree, cgal_points[i], static_cast<unsigned int>(knn), 0, true,
-                             distance);
-    // CGAL reports equal distances in an unspecified order; only the distances are used here.
-    std::size_t rank = 0;
+    K_neighbor_search search(tree, cgal_points[i], static_cast<unsigned int>(spacing_neighbors + 1),
+                             0, true, distance);
+    std::size_t found = 0;
     double sum = 0;
-    double kth = 0;
-    for (const auto& found : search) {
-      const double d = std::sqrt(found.second);
-      if (rank <= spacing_neighbors)
-        sum += d;
-      if (rank == k)
-        kth = d; // rank 0 is the point itself (or a duplicate of it)
-      ++rank;
+    for (const auto& neighbor : search) {
+      sum += std::sqrt(neighbor.second);
+      ++found;
     }
-    spacing[i] = sum / static_cast<double>(std::min(rank, spacing_neighbors + 1));
-    kth_distance[i] = kth;
+    spacing[i] = sum / static_cast<double>(found);
   });
   double spacing_sum = 0;
   for (double s : spacing)
@@ -119,19 +112,30 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
   const double epsilon = result.scale.epsilon;
 
   // Pass 2: N_eps(p) u N_k(p), the k nearest taken in (distance, id) order so that ties do not
-  // depend on the tree. The search radius is widened a little; exact membership is decided on
-  // our own squared distances.
+  // depend on the tree. When the ball holds k others it contains N_k; otherwise the ball is
+  // widened to the k-th nearest distance. Search radii are widened a little; membership is
+  // decided on our own squared distances.
   std::vector<std::vector<Point_id>> rows(n);
   internal::parallel_for(n, execution, [&](std::size_t i) {
-    const double radius = std::max(epsilon, kth_distance[i]);
-    std::vector<Point_id> candidates;
-    tree.search(std::back_inserter(candidates),
-                Fuzzy_sphere(cgal_points[i], radius * (1 + 1e-9) + 1e-300, 0, Traits(point_map)));
     std::vector<std::pair<double, Point_id>> by_distance;
-    by_distance.reserve(candidates.size());
-    for (Point_id q : candidates)
-      if (q != i)
-        by_distance.emplace_back(squared_distance(points[i], points[q]), q);
+    const auto gather = [&](double radius) {
+      std::vector<Point_id> candidates;
+      tree.search(std::back_inserter(candidates),
+                  Fuzzy_sphere(cgal_points[i], radius * (1 + 1e-9) + 1e-300, 0, Traits(point_map)));
+      by_distance.clear();
+      for (Point_id q : candidates)
+        if (q != i)
+          by_distance.emplace_back(squared_distance(points[i], points[q]), q);
+    };
+    gather(epsilon);
+    if (by_distance.size() < k) {
+      K_neighbor_search search(tree, cgal_points[i], static_cast<unsigned int>(k + 1), 0, true,
+                               distance);
+      double kth = 0;
+      for (const auto& neighbor : search)
+        kth = std::max(kth, std::sqrt(neighbor.second));
+      gather(kth);
+    }
     std::sort(by_distance.begin(), by_distance.end());
     const double epsilon2 = epsilon * epsilon;
     std::vector<Point_id>& row = rows[i];

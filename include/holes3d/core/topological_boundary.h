@@ -18,7 +18,9 @@ struct Topological_boundary
   Edge_id essential_edge;
   /// B_initial: the forest path u -> v, closed by the edge (u, v); vertices in loop order.
   std::vector<Point_id> initial;
-  /// Points whose projection on the fitted plane lies inside the projected B_initial, sorted.
+  /// Points whose projection on the fitted plane lies inside the projected B_initial (even-odd
+  /// rule, boundary included), reached from B_initial through such points: the surface patch
+  /// B_initial bounds. Sorted; B_initial excluded.
   std::vector<Point_id> interior;
   /// B_min: the shortest cycle of the region graph (complex edges among initial + interior)
   /// winding once around the hole centre; vertices in loop order. Empty when not a hole.
@@ -26,17 +28,22 @@ struct Topological_boundary
   /// Least-squares plane of B_initial: a point on it and its unit normal.
   std::array<double, 3> plane_point{};
   std::array<double, 3> plane_normal{};
-  /// The hole centre (largest empty circle inside the polygon), in 3D on the plane.
+  /// The hole centre (largest empty circle of the hole inside the polygon), in 3D on the
+  /// plane; plane_point when not a hole.
   std::array<double, 3> centre{};
-  /// Radius of that empty circle; 0 when the polygon's interior is full of data.
+  /// Radius of that empty circle (> epsilon / 2); 0 when not a hole.
   double empty_radius = 0;
-  /// False when no empty circle exists inside the polygon: a handle or tunnel loop (section 6).
+  /// False when no empty circle wider than epsilon / 2 exists inside the polygon, or the holes
+  /// inside are all reported by other essential edges (each hole is reported once): a handle or
+  /// tunnel loop (section 6).
   bool is_hole = false;
 };
 
 /// B_initial, P_interior and B_min for every essential edge of `persistence`, in the order of
 /// persistence.essential_edges. Geometric decisions (point in polygon, ray crossings) use
 /// CGAL's exact predicates on the projected coordinates.
+/// \throws std::invalid_argument if the cloud is not the complex's, or `persistence` names edges
+///         the complex does not have or an essential edge whose ends the forest does not join.
 std::vector<Topological_boundary>
 extract_topological_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
                                const Persistence& persistence,

@@ -1,0 +1,30 @@
+// Command-line values checked with messages that name the option: CLI11 would accept "nan" for a
+// double and print its own wording for the rest.
+#ifndef HOLES3D_CLI_ARGUMENTS_H
+#define HOLES3D_CLI_ARGUMENTS_H
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace holes3d::cli {
+
+/// Bad parameters or an unusable output path: exit code 2, what() is printed after
+/// "holes3d: error: ".
+class Usage_error : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A positive finite number: rejects 0, negatives, NaN, infinities and trailing text.
+/// \throws Usage_error naming `option`.
+double parse_positive_number(const std::string& option, const std::string& text);
+
+/// An integer >= 1 (no sign, no fraction, no exponent).
+/// \throws Usage_error naming `option`.
+std::size_t parse_positive_integer(const std::string& option, const std::string& text);
+
+} // namespace holes3d::cli
+
+#endif // HOLES3D_CLI_ARGUMENTS_H

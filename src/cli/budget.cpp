@@ -1,0 +1,102 @@
+#include "budget.h"
+
+#include "arguments.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <unistd.h>
+
+namespace holes3d::cli {
+
+namespace {
+
+std::string number(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+std::string count(double value)
+{
+  return value < 1e6 ? std::to_string(static_cast<long long>(std::llround(value))) : number(value);
+}
+
+std::string bytes_text(double bytes)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
+  return text;
+}
+
+// Two significant digits, rounded down: a suggested radius must stay within the budget.
+std::string radius_below(double radius)
+{
+  const double unit = std::pow(10.0, std::floor(std::log10(radius)) - 1);
+  return number(std::floor(radius / unit) * unit);
+}
+
+} // namespace
+
+Budget default_budget()
+{
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page_size = ::sysconf(_SC_PAGE_SIZE);
+  Budget budget;
+  budget.bytes = pages > 0 && page_size > 0
+                     ? 0.5 * static_cast<double>(pages) * static_cast<double>(page_size)
+                     : 4e9;
+  return budget;
+}
+
+double estimated_bytes(double points, const Size_estimate& estimate)
+{
+  // Measured peaks (plane, 0.8-5.5 M edges): ~120 bytes per edge, graph and complex together.
+  return 200 * points + 48 * estimate.graph_edges + 80 * estimate.rips_edges;
+}
+
+void check_budget(const Graph_sampler& sampler, double points, double radius, bool is_default,
+                  std::size_t k, const Budget& budget,
+                  const std::function<double()>& default_radius)
+{
+  const auto rms_degree = [points](const Size_estimate& estimate) {
+    return std::sqrt(2 * estimate.wedges / points);
+  };
+  const auto fits = [&](const Size_estimate& estimate) {
+    return estimated_bytes(points, estimate) <= budget.bytes &&
+           (estimate.wedges <= budget.free_wedges || rms_degree(estimate) <= budget.degree);
+  };
+  const Size_estimate estimate = sampler.at(radius);
+  if (fits(estimate))
+    return;
+
+  const double bytes = estimated_bytes(points, estimate);
+  const std::string problem =
+      bytes > budget.bytes
+          ? "would need about " + bytes_text(bytes) + " for an estimated " +
+                number(estimate.graph_edges) + " edges, more than the memory budget of " +
+                bytes_text(budget.bytes) + " (half the physical memory)"
+          : "would put about " + count(rms_degree(estimate)) +
+                " points in each neighbourhood (estimated root mean square; the limit is " +
+                count(budget.degree) + "): not a local scale, and the triangle work (" +
+                number(estimate.wedges) + " candidates) grows with its square";
+  Size_estimate k_only; // no pair within the radius: the k nearest alone
+  k_only.graph_edges = points * 1.5 * std::min(static_cast<double>(k), points - 1) / 2;
+  if (!fits(k_only))
+    throw Usage_error("--k " + std::to_string(k) + ": the k nearest neighbours alone " + problem +
+                      "; use a smaller --k");
+  const std::string what = is_default
+                               ? "the default radius (2.5 x spacing, about " + number(radius) + ")"
+                               : "--radius " + number(radius);
+  const double fitting = sampler.largest_radius(radius, fits);
+  std::string advice = "; pass a smaller --radius";
+  if (fitting > 0)
+    advice = "; a --radius up to about " + radius_below(fitting) + " fits" +
+             (is_default ? std::string(" (far outliers inflate the average spacing)")
+                         : " (the default would be about " + number(default_radius()) + ")");
+  throw Usage_error(what + " " + problem + advice);
+}
+
+} // namespace holes3d::cli

@@ -1,0 +1,42 @@
+// How much memory and work a run may take, and the check against a sampled size estimate.
+// Two limits: the estimated peak memory must fit in half the physical memory, and the radius
+// must stay a local scale: a root-mean-square Rips degree above 1000 (about 18 spacings on a
+// surface) is refused unless the whole run is small anyway (at most 1e9 wedges, seconds).
+// Triangle work grows with the squared degree (~1e8 wedges/s here), so a radius that spans
+// the cloud is refused on a large cloud and allowed on a tiny one.
+#ifndef HOLES3D_CLI_BUDGET_H
+#define HOLES3D_CLI_BUDGET_H
+
+#include "graph_estimate.h"
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace holes3d::cli {
+
+struct Budget
+{
+  /// Half the physical memory.
+  double bytes = 0;
+  /// Root-mean-square Rips degree allowed beyond free_wedges.
+  double degree = 1000;
+  /// Triangle-enumeration work (wedges) allowed whatever the degree.
+  double free_wedges = 1e9;
+};
+
+Budget default_budget();
+
+/// Estimated peak memory of a run with that many points and edges.
+double estimated_bytes(double points, const Size_estimate& estimate);
+
+/// Refuses a radius whose estimated graph exceeds the budget, with a message that names a radius
+/// that fits (and the default radius, computed only then, when the radius was the user's).
+/// \throws Usage_error
+void check_budget(const Graph_sampler& sampler, double points, double radius, bool is_default,
+                  std::size_t k, const Budget& budget,
+                  const std::function<double()>& default_radius);
+
+} // namespace holes3d::cli
+
+#endif // HOLES3D_CLI_BUDGET_H

@@ -1,0 +1,34 @@
+// An output file written atomically: a temporary beside the target, renamed over it on commit,
+// removed otherwise. Creating the temporary first proves the path writable before any work.
+#ifndef HOLES3D_CLI_OUTPUT_FILE_H
+#define HOLES3D_CLI_OUTPUT_FILE_H
+
+#include <string>
+
+namespace holes3d::cli {
+
+class Output_file
+{
+public:
+  /// Creates the temporary "<path>.tmp-XXXXXX".
+  /// \throws Usage_error if the path is a directory or its directory is not writable.
+  explicit Output_file(std::string path);
+  Output_file(const Output_file&) = delete;
+  Output_file& operator=(const Output_file&) = delete;
+  /// Removes the temporary unless committed.
+  ~Output_file();
+
+  const std::string& path() const { return path_; }
+  /// Writes `content` to the temporary and renames it to path().
+  /// \throws Usage_error on a write or rename failure (disk full, ...).
+  void commit(const std::string& content);
+
+private:
+  std::string path_;
+  std::string temporary_;
+  int descriptor_ = -1;
+};
+
+} // namespace holes3d::cli
+
+#endif // HOLES3D_CLI_OUTPUT_FILE_H

@@ -1,0 +1,845 @@
+// Initial boundaries and minimal 1-cycles of the essential edges (ALGORITHMS.md 3.5-3.6).
+//
+// Per essential edge (u, v), in parallel:
+// 1. B_initial = the spanning-forest path u -> v closed by (u, v).
+// 2. A least-squares plane of B_initial (CGAL PCA) and an orthonormal frame on it.
+// 3. P_interior = the points reached from B_initial by a breadth-first search over complex
+//    edges that stays inside the projected polygon, by the even-odd rule (the projected
+//    B_initial may self-intersect; a point on the polygon counts as inside): the surface patch
+//    the polygon bounds, found without touching the rest of the cloud.
+// 4. The gaps of the projected patch: connected regions inside the polygon farther than
+//    epsilon / 2 from every point of it, each with its largest empty circle (Voronoi vertices).
+// Then, once for all edges (DIFFERENCE, see match_holes): an essential cycle built from the
+// forest may enclose several holes (it is a sum of hole classes), and taking each cycle's
+// largest gap would report one hole twice and miss another. The holes are shared out by a
+// matching; the hole centre c of an edge is the largest empty circle of its matched gap.
+// 5. B_min = the shortest cycle of the region graph (complex edges among B_initial and
+//    P_interior) that crosses the ray from c towards +x an odd number of times: Dijkstra on the
+//    two-layer cover of the region graph, a crossing edge switching layers (in parallel again).
+// Every geometric decision (point in polygon, ray crossing) is an exact predicate of CGAL's
+// Epick kernel on the projected double coordinates, with one half-open crossing rule shared by
+// the polygon test and the cover, so B_initial crosses the ray from c an odd number of times
+// exactly when c is inside the polygon.
+#include <holes3d/core/topological_boundary.h>
+
+#include "parallel_for.h"
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/enumerable_thread_specific.h>
+#endif
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Eigen_diagonalize_traits.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_data_structure_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/linear_least_squares_fitting_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <map>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <utility>
+
+namespace holes3d {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_2 = Kernel::Point_2;
+using Point_3 = Kernel::Point_3;
+using Vector_3 = std::array<double, 3>;
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+
+double dot(const Vector_3& a, const Vector_3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+Vector_3 cross(const Vector_3& a, const Vector_3& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+Vector_3 normalized(const Vector_3& a)
+{
+  const double length = std::sqrt(dot(a, a));
+  return {a[0] / length, a[1] / length, a[2] / length};
+}
+
+/// The spanning forest rooted at the smallest id of each tree: the path between two vertices
+/// is found by climbing to their lowest common ancestor, in time linear in its length.
+class Rooted_forest
+{
+public:
+  Rooted_forest(const Rips_complex_2& complex, const std::vector<Edge_id>& forest_edges)
+      : parent_(complex.number_of_vertices(), none), depth_(complex.number_of_vertices(), 0),
+        root_(complex.number_of_vertices(), none)
+  {
+    const std::size_t n = complex.number_of_vertices();
+    std::vector<std::size_t> offsets(n + 1, 0);
+    for (Edge_id e : forest_edges) {
+      ++offsets[complex.edges()[e].u + 1];
+      ++offsets[complex.edges()[e].v + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      offsets[i + 1] += offsets[i];
+    std::vector<Point_id> adjacent(offsets[n]);
+    std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+    for (Edge_id e : forest_edges) {
+      const Rips_edge& edge = complex.edges()[e];
+      adjacent[fill[edge.u]++] = edge.v;
+      adjacent[fill[edge.v]++] = edge.u;
+    }
+    std::vector<Point_id> queue;
+    for (std::size_t root = 0; root < n; ++root) {
+      if (parent_[root] != none)
+        continue;
+      parent_[root] = static_cast<Point_id>(root);
+      queue.assign(1, static_cast<Point_id>(root));
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const Point_id p = queue[head];
+        root_[p] = static_cast<Point_id>(root);
+        for (std::size_t i = offsets[p]; i < offsets[p + 1]; ++i) {
+          const Point_id q = adjacent[i];
+          if (parent_[q] != none)
+            continue;
+          parent_[q] = p;
+          depth_[q] = depth_[p] + 1;
+          queue.push_back(q);
+        }
+      }
+    }
+  }
+
+  bool same_tree(Point_id u, Point_id v) const { return root_[u] == root_[v]; }
+
+  /// The vertices of the tree path from u to v, both included.
+  /// \pre same_tree(u, v).
+  std::vector<Point_id> path(Point_id u, Point_id v) const
+  {
+    std::vector<Point_id> from_u, from_v;
+    while (depth_[u] > depth_[v]) {
+      from_u.push_back(u);
+      u = parent_[u];
+    }
+    while (depth_[v] > depth_[u]) {
+      from_v.push_back(v);
+      v = parent_[v];
+    }
+    while (u != v) {
+      from_u.push_back(u);
+      u = parent_[u];
+      from_v.push_back(v);
+      v = parent_[v];
+    }
+    from_u.push_back(u);
+    from_u.insert(from_u.end(), from_v.rbegin(), from_v.rend());
+    return from_u;
+  }
+
+private:
+  std::vector<Point_id> parent_;
+  std::vector<std::uint32_t> depth_;
+  std::vector<Point_id> root_;
+};
+
+/// The least-squares plane of a point set with an orthonormal frame (e1, e2, normal).
+struct Plane_frame
+{
+  Vector_3 origin;
+  Vector_3 normal;
+  Vector_3 e1;
+  Vector_3 e2;
+
+  Point_2 project(const std::array<double, 3>& p) const
+  {
+    const Vector_3 d = {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
+    return Point_2(dot(d, e1), dot(d, e2));
+  }
+  std::array<double, 3> lift(const Point_2& q) const
+  {
+    return {origin[0] + q.x() * e1[0] + q.y() * e2[0], origin[1] + q.x() * e1[1] + q.y() * e2[1],
+            origin[2] + q.x() * e1[2] + q.y() * e2[2]};
+  }
+};
+
+Plane_frame fit_plane(const Point_coordinates& points, const std::vector<Point_id>& loop)
+{
+  std::vector<Point_3> loop_points;
+  loop_points.reserve(loop.size());
+  for (Point_id p : loop)
+    loop_points.emplace_back(points[p][0], points[p][1], points[p][2]);
+  Kernel::Plane_3 plane;
+  Point_3 centroid;
+  CGAL::linear_least_squares_fitting_3(loop_points.begin(), loop_points.end(), plane, centroid,
+                                       CGAL::Dimension_tag<0>(), Kernel(),
+                                       CGAL::Eigen_diagonalize_traits<double, 3>());
+  const Kernel::Vector_3 n = plane.orthogonal_vector();
+  Plane_frame frame;
+  frame.origin = {centroid.x(), centroid.y(), centroid.z()};
+  frame.normal = normalized({n.x(), n.y(), n.z()});
+  // A canonical sign and in-plane axes, so the frame is a function of the plane alone.
+  std::size_t largest = 0, smallest = 0;
+  for (std::size_t i = 1; i < 3; ++i) {
+    if (std::abs(frame.normal[i]) > std::abs(frame.normal[largest]))
+      largest = i;
+    if (std::abs(frame.normal[i]) < std::abs(frame.normal[smallest]))
+      smallest = i;
+  }
+  if (frame.normal[largest] < 0)
+    frame.normal = {-frame.normal[0], -frame.normal[1], -frame.normal[2]};
+  Vector_3 axis = {0, 0, 0};
+  axis[smallest] = 1;
+  frame.e1 = normalized(cross(frame.normal, axis));
+  frame.e2 = cross(frame.normal, frame.e1);
+  return frame;
+}
+
+/// Whether segment ab crosses the ray from c towards +x, by the half-open rule: exactly one
+/// endpoint strictly above c, and c strictly left of the segment directed upwards. Every closed
+/// chain not passing through c crosses an odd number of times iff it winds around c an odd
+/// number of times.
+bool crosses_ray(const Point_2& a, const Point_2& b, const Point_2& c)
+{
+  const bool a_above = a.y() > c.y();
+  if (a_above == (b.y() > c.y()))
+    return false;
+  return a_above ? CGAL::orientation(b, a, c) == CGAL::LEFT_TURN
+                 : CGAL::orientation(a, b, c) == CGAL::LEFT_TURN;
+}
+
+/// A closed polygon, possibly self-intersecting, with its edges bucketed into horizontal slabs
+/// so a query only tests the edges spanning its ordinate.
+class Polygon_2
+{
+public:
+  explicit Polygon_2(std::vector<Point_2> vertices) : vertices_(std::move(vertices))
+  {
+    const auto [x_min, x_max] =
+        std::minmax_element(vertices_.begin(), vertices_.end(),
+                            [](const Point_2& a, const Point_2& b) { return a.x() < b.x(); });
+    const auto [y_min, y_max] =
+        std::minmax_element(vertices_.begin(), vertices_.end(),
+                            [](const Point_2& a, const Point_2& b) { return a.y() < b.y(); });
+    x_min_ = x_min->x();
+    x_max_ = x_max->x();
+    y_min_ = y_min->y();
+    y_max_ = y_max->y();
+    const std::size_t m = vertices_.size();
+    slabs_ = m;
+    scale_ = y_max_ > y_min_ ? static_cast<double>(slabs_) / (y_max_ - y_min_) : 0;
+    offsets_.assign(slabs_ + 1, 0);
+    for (std::size_t pass = 0; pass < 2; ++pass) {
+      std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
+      for (std::size_t i = 0; i < m; ++i) {
+        const Point_2& a = vertices_[i];
+        const Point_2& b = vertices_[(i + 1) % m];
+        const std::size_t first = slab(std::min(a.y(), b.y()));
+        const std::size_t last = slab(std::max(a.y(), b.y()));
+        for (std::size_t s = first; s <= last; ++s) {
+          if (pass == 0)
+            ++offsets_[s + 1];
+          else
+            edges_[fill[s]++] = static_cast<std::uint32_t>(i);
+        }
+      }
+      if (pass == 0) {
+        for (std::size_t s = 0; s < slabs_; ++s)
+          offsets_[s + 1] += offsets_[s];
+        edges_.resize(offsets_[slabs_]);
+      }
+    }
+  }
+
+  bool in_box(const Point_2& p) const
+  {
+    return p.x() >= x_min_ && p.x() <= x_max_ && p.y() >= y_min_ && p.y() <= y_max_;
+  }
+
+  /// Even-odd rule: an odd number of edges crosses the ray from p towards +x.
+  bool has_odd_crossings(const Point_2& p) const
+  {
+    if (!in_box(p))
+      return false;
+    bool odd = false;
+    for_each_edge_near(
+        p.y(), [&](const Point_2& a, const Point_2& b) { odd = odd != crosses_ray(a, b, p); });
+    return odd;
+  }
+
+  /// The closed polygon: odd crossings, or on an edge.
+  bool contains(const Point_2& p) const
+  {
+    if (!in_box(p))
+      return false;
+    bool odd = false, on_edge = false;
+    for_each_edge_near(p.y(), [&](const Point_2& a, const Point_2& b) {
+      odd = odd != crosses_ray(a, b, p);
+      on_edge = on_edge || (std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
+                            std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y()) &&
+                            CGAL::orientation(a, b, p) == CGAL::COLLINEAR);
+    });
+    return odd || on_edge;
+  }
+
+private:
+  // Monotone in y, so an edge spanning y is registered in the slab of y.
+  std::size_t slab(double y) const
+  {
+    const double s = std::floor((y - y_min_) * scale_);
+    return s <= 0 ? 0 : std::min(slabs_ - 1, static_cast<std::size_t>(s));
+  }
+
+  template <class Function>
+  void for_each_edge_near(double y, Function f) const
+  {
+    const std::size_t s = slab(y);
+    const std::size_t m = vertices_.size();
+    for (std::size_t k = offsets_[s]; k < offsets_[s + 1]; ++k) {
+      const std::size_t i = edges_[k];
+      f(vertices_[i], vertices_[(i + 1) % m]);
+    }
+  }
+
+  std::vector<Point_2> vertices_;
+  double x_min_, x_max_, y_min_, y_max_;
+  std::size_t slabs_;
+  double scale_;
+  std::vector<std::size_t> offsets_;
+  std::vector<std::uint32_t> edges_;
+};
+
+/// A connected region inside the polygon farther than epsilon / 2 from every projected point of
+/// the region (a gap in the data), with the centre and radius of its largest empty circle.
+struct Gap
+{
+  Point_2 centre{0, 0};
+  double radius = 0;
+  /// The points on the empty circles of the gap, sorted: two essential classes around the same
+  /// hole see mostly the same rim, whatever their projection planes.
+  std::vector<Point_id> rim;
+};
+
+class Disjoint_sets
+{
+public:
+  explicit Disjoint_sets(std::size_t n) : parent_(n)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+      parent_[i] = i;
+  }
+  std::size_t find(std::size_t x)
+  {
+    while (parent_[x] != x)
+      x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  /// The smaller root survives, so the roots do not depend on the order of the unions.
+  void unite(std::size_t a, std::size_t b)
+  {
+    a = find(a);
+    b = find(b);
+    if (a != b)
+      parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+private:
+  std::vector<std::size_t> parent_;
+};
+
+/// The gaps of the projected region (B_initial and P_interior) inside the polygon, largest
+/// first. Local maxima of the distance to a finite point set are Voronoi vertices, i.e.
+/// circumcentres of Delaunay faces, whose circumcircles are empty; a gap is a connected set of
+/// faces whose circumcircle is wider than epsilon / 2 and centred inside the polygon (odd
+/// crossings). The Voronoi edge dual to a Delaunay edge pq joins the centres of its two faces;
+/// the distance to p along it is smallest at an end, or at the midpoint of pq when the edge
+/// passes there (the centres lie on both sides of pq). So two such faces are in one gap when
+/// |pq| > epsilon or their centres lie strictly on the same side of pq.
+/// Points outside the polygon are not sites, yet they do not shrink a gap much: a circle centred
+/// inside without B_initial vertices in it leaves the polygon only across boundary edges, as
+/// chords of length <= epsilon, so the outside points in it lie farther than
+/// sqrt(r^2 - epsilon^2 / 4) from its centre.
+std::vector<Gap> find_gaps(const std::vector<Point_2>& sites, const std::vector<Point_id>& ids,
+                           const Polygon_2& polygon, double epsilon)
+{
+  using Vertex_base = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>;
+  using Face_base = CGAL::Triangulation_face_base_with_info_2<std::uint32_t, Kernel>;
+  using Data_structure = CGAL::Triangulation_data_structure_2<Vertex_base, Face_base>;
+  using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Data_structure>;
+  std::vector<std::pair<Point_2, std::uint32_t>> input;
+  input.reserve(sites.size());
+  for (std::uint32_t i = 0; i < sites.size(); ++i)
+    input.emplace_back(sites[i], i);
+  Delaunay triangulation;
+  triangulation.insert(input.begin(), input.end());
+
+  std::vector<std::tuple<double, double, double, std::uint32_t>> faces; // radius, x, y, index
+  std::vector<Delaunay::Face_handle> handles;
+  std::vector<Point_2> centres;
+  for (auto face = triangulation.all_faces_begin(); face != triangulation.all_faces_end(); ++face)
+    face->info() = none;
+  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end();
+       ++face) {
+    const Point_2 c = triangulation.circumcenter(face);
+    const double radius = std::sqrt(CGAL::squared_distance(c, face->vertex(0)->point()));
+    if (radius <= epsilon / 2 || !polygon.has_odd_crossings(c))
+      continue;
+    face->info() = static_cast<std::uint32_t>(handles.size());
+    faces.emplace_back(radius, c.x(), c.y(), face->info());
+    handles.push_back(face);
+    centres.push_back(c);
+  }
+  Disjoint_sets regions(handles.size());
+  for (const Delaunay::Face_handle& face : handles)
+    for (int j = 0; j < 3; ++j) {
+      const Delaunay::Face_handle next = face->neighbor(j);
+      if (triangulation.is_infinite(next) || next->info() == none)
+        continue;
+      const Point_2& a = face->vertex(Delaunay::cw(j))->point();
+      const Point_2& b = face->vertex(Delaunay::ccw(j))->point();
+      const CGAL::Orientation side = CGAL::orientation(a, b, centres[face->info()]);
+      if (CGAL::squared_distance(a, b) > epsilon * epsilon ||
+          (side != CGAL::COLLINEAR && side == CGAL::orientation(a, b, centres[next->info()])))
+        regions.unite(face->info(), next->info());
+    }
+
+  // Largest first, ties by position then face: independent of the triangulation's face order
+  // except between faces with the same circumcircle.
+  std::sort(faces.begin(), faces.end(), std::greater<>());
+  std::vector<std::uint32_t> gap_of(handles.size(), none);
+  std::vector<Gap> gaps;
+  for (const auto& [radius, x, y, index] : faces) {
+    const std::size_t region = regions.find(index);
+    if (gap_of[region] != none)
+      continue;
+    gap_of[region] = static_cast<std::uint32_t>(gaps.size());
+    gaps.push_back(Gap{Point_2(x, y), radius, {}});
+  }
+  for (std::uint32_t index = 0; index < handles.size(); ++index) {
+    Gap& gap = gaps[gap_of[regions.find(index)]];
+    for (int j = 0; j < 3; ++j)
+      gap.rim.push_back(ids[handles[index]->vertex(j)->info()]);
+  }
+  for (Gap& gap : gaps) {
+    std::sort(gap.rim.begin(), gap.rim.end());
+    gap.rim.erase(std::unique(gap.rim.begin(), gap.rim.end()), gap.rim.end());
+  }
+  return gaps;
+}
+
+/// B_initial and P_interior, B_initial first, with their projections.
+struct Region
+{
+  std::vector<Point_id> ids;
+  std::vector<Point_2> positions;
+};
+
+/// The region graph (complex edges among B_initial and P_interior) as CSR over local vertices,
+/// each directed edge with its length and whether it crosses the ray from the hole centre.
+struct Region_graph
+{
+  std::vector<std::size_t> offsets;
+  std::vector<std::uint32_t> targets;
+  std::vector<double> lengths;
+  std::vector<char> crossing;
+};
+
+/// What one essential edge gives before the holes are shared out among the essential edges.
+struct Cycle_analysis
+{
+  Topological_boundary boundary;
+  Plane_frame frame;
+  Region region;
+  std::vector<Gap> gaps;
+  double initial_length = 0;
+};
+
+/// Point id -> local index, for one cycle at a time: an array over all points, reset entry by
+/// entry after use, so a cycle costs time linear in its region, not in the cloud.
+class Local_index
+{
+public:
+  static constexpr std::uint32_t unseen = none;
+  static constexpr std::uint32_t outside = none - 1;
+
+  explicit Local_index(std::size_t n) : slot_(n, unseen) {}
+  std::uint32_t operator[](Point_id p) const { return slot_[p]; }
+  void set(Point_id p, std::uint32_t index)
+  {
+    if (slot_[p] == unseen)
+      used_.push_back(p);
+    slot_[p] = index;
+  }
+  void clear()
+  {
+    for (Point_id p : used_)
+      slot_[p] = unseen;
+    used_.clear();
+  }
+
+private:
+  std::vector<std::uint32_t> slot_;
+  std::vector<Point_id> used_;
+};
+
+#ifdef CGAL_LINKED_WITH_TBB
+using Scratch = tbb::enumerable_thread_specific<Local_index>;
+#else
+/// Without TBB everything runs on one thread.
+class Scratch
+{
+public:
+  template <class Make>
+  explicit Scratch(Make make) : index_(make())
+  {
+  }
+  Local_index& local() { return index_; }
+
+private:
+  Local_index index_;
+};
+#endif
+
+Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
+                             const Rooted_forest& forest, Edge_id essential_edge,
+                             Local_index& local)
+{
+  Cycle_analysis analysis;
+  Topological_boundary& result = analysis.boundary;
+  result.essential_edge = essential_edge;
+  const Rips_edge& edge = complex.edges()[essential_edge];
+  result.initial = forest.path(edge.u, edge.v);
+  const std::vector<Point_id>& initial = result.initial;
+  const std::size_t m = initial.size();
+  for (std::size_t i = 0; i < m; ++i)
+    analysis.initial_length += distance(points[initial[i]], points[initial[(i + 1) % m]]);
+
+  const Plane_frame& frame = analysis.frame = fit_plane(points, initial);
+  result.plane_point = result.centre = frame.origin;
+  result.plane_normal = frame.normal;
+
+  // The region: B_initial (local ids 0..m-1), then P_interior, the points reached from it by a
+  // breadth-first search over complex edges that stays inside the polygon. The search only
+  // touches the region and its border, and it keeps to the surface patch the polygon bounds:
+  // points of other sheets that project inside (the far side of a closed surface) are only
+  // reachable through points outside.
+  Region& region = analysis.region;
+  region.ids = initial;
+  for (std::uint32_t i = 0; i < m; ++i) {
+    local.set(initial[i], i);
+    region.positions.push_back(frame.project(points[initial[i]]));
+  }
+  const Polygon_2 polygon(region.positions);
+  for (std::size_t head = 0; head < region.ids.size(); ++head)
+    for (Point_id q : complex.neighbors(region.ids[head])) {
+      if (local[q] != Local_index::unseen)
+        continue;
+      const Point_2 x = frame.project(points[q]);
+      if (!polygon.contains(x)) {
+        local.set(q, Local_index::outside);
+        continue;
+      }
+      local.set(q, static_cast<std::uint32_t>(region.ids.size()));
+      region.ids.push_back(q);
+      region.positions.push_back(x);
+    }
+  local.clear();
+  result.interior.assign(region.ids.begin() + static_cast<std::ptrdiff_t>(m), region.ids.end());
+  std::sort(result.interior.begin(), result.interior.end());
+
+  // An empty circle of radius r > epsilon / 2 around c keeps every complex edge (projected
+  // length <= epsilon, endpoints farther than r from c) away from c, so crossing the ray from c
+  // is a well-defined winding parity for all edge cycles. Smaller gaps are what an interior
+  // full of samples shows (about 0.7 s = 0.3 epsilon in a square grid, epsilon = 2.5 s),
+  // and on a flat patch a round gap of radius < epsilon / 2 cannot carry an essential class: its
+  // rim points lie within epsilon of each other, so they span a clique of the complex, which
+  // fills it.
+  analysis.gaps = find_gaps(region.positions, region.ids, polygon, complex.epsilon());
+  return analysis;
+}
+
+/// Shares the holes out among the essential edges: a maximum matching of essential edges to
+/// holes they enclose (a gap of their polygon), by augmenting paths in edge order, each edge
+/// trying its gaps largest first. Two gaps are one hole when at least half the rim of the
+/// smaller is on the rim of the other (adjacent holes share a few rim points at most). The
+/// winding parities of the essential cycles around the holes form an invertible matrix when
+/// each class is a sum of hole classes, so such a matching covers every edge; an edge left over
+/// encloses only holes other classes account for: a handle or tunnel loop.
+/// Returns, per edge, the index of its matched gap or `none`.
+std::vector<std::uint32_t> match_holes(const std::vector<Cycle_analysis>& analyses)
+{
+  std::vector<std::size_t> first_gap(analyses.size() + 1, 0);
+  std::vector<const Gap*> gaps;
+  for (std::size_t i = 0; i < analyses.size(); ++i) {
+    first_gap[i + 1] = first_gap[i] + analyses[i].gaps.size();
+    for (const Gap& gap : analyses[i].gaps)
+      gaps.push_back(&gap);
+  }
+  std::unordered_map<Point_id, std::vector<std::size_t>> gaps_at;
+  for (std::size_t g = 0; g < gaps.size(); ++g)
+    for (Point_id p : gaps[g]->rim)
+      gaps_at[p].push_back(g);
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> shared;
+  for (const auto& entry : gaps_at)
+    for (std::size_t a = 0; a < entry.second.size(); ++a)
+      for (std::size_t b = a + 1; b < entry.second.size(); ++b)
+        ++shared[{entry.second[a], entry.second[b]}];
+  Disjoint_sets holes(gaps.size());
+  for (const auto& [pair, count] : shared)
+    if (2 * count >= std::min(gaps[pair.first]->rim.size(), gaps[pair.second]->rim.size()))
+      holes.unite(pair.first, pair.second);
+  const auto hole_of = [&](std::size_t i, std::size_t g) { return holes.find(first_gap[i] + g); };
+
+  std::vector<std::size_t> owner(first_gap.back(), none);
+  std::vector<std::uint32_t> matched(analyses.size(), none);
+  std::vector<char> visited;
+  const std::function<bool(std::size_t)> augment = [&](std::size_t i) {
+    for (std::uint32_t g = 0; g < analyses[i].gaps.size(); ++g) {
+      const std::size_t hole = hole_of(i, g);
+      if (visited[hole])
+        continue;
+      visited[hole] = 1;
+      if (owner[hole] == none || augment(owner[hole])) {
+        owner[hole] = i;
+        matched[i] = g;
+        return true;
+      }
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < analyses.size(); ++i) {
+    if (analyses[i].gaps.empty())
+      continue;
+    visited.assign(first_gap.back(), 0);
+    augment(i);
+  }
+  return matched;
+}
+
+/// A lower bound on the length of a closed curve through a point at distance rho from c that
+/// winds an odd number of times around c without entering the disc of radius `inner` around c.
+/// The winding number is odd on the whole disc, so the curve's convex hull contains the disc
+/// and the point, and the curve is at least as long as the hull of those two: the belt of two
+/// tangents and the far arc.
+double belt_length(double rho, double inner)
+{
+  constexpr double pi = 3.14159265358979323846;
+  if (rho <= inner)
+    return 2 * pi * inner;
+  return 2 * std::sqrt(rho * rho - inner * inner) + 2 * inner * (pi - std::acos(inner / rho));
+}
+
+/// The shortest closed walk of the region graph through some source crossing the ray an odd
+/// number of times, if shorter than `bound`; local vertices in walk order, from the source.
+/// Sources are the lower endpoints of the crossing edges, which every such walk visits. No edge
+/// comes closer to c than `inner`, so a walk through a vertex is at least its belt length:
+/// sources are taken by increasing belt length while it is below the best length found, and
+/// the search skips vertices whose belt length reaches it.
+std::vector<std::uint32_t> shortest_odd_cycle(const Region_graph& graph,
+                                              const std::vector<Point_2>& positions,
+                                              const Point_2& centre, double inner, double bound)
+{
+  const std::size_t n = positions.size();
+  std::vector<double> belt(n);
+  for (std::size_t a = 0; a < n; ++a)
+    belt[a] = belt_length(std::sqrt(CGAL::squared_distance(positions[a], centre)), inner);
+  std::vector<std::pair<double, std::uint32_t>> sources;
+  for (std::uint32_t a = 0; a < n; ++a)
+    for (std::size_t k = graph.offsets[a]; k < graph.offsets[a + 1]; ++k)
+      if (graph.crossing[k] && positions[a].y() <= centre.y()) {
+        sources.emplace_back(belt[a], a);
+        break;
+      }
+  std::sort(sources.begin(), sources.end());
+
+  std::vector<double> distance(2 * n, infinity);
+  std::vector<std::uint32_t> predecessor(2 * n, none);
+  std::vector<std::uint32_t> touched;
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  std::vector<std::uint32_t> best;
+  for (const auto& [source_belt, s] : sources) {
+    if (source_belt >= bound)
+      break;
+    for (std::uint32_t node : touched) {
+      distance[node] = infinity;
+      predecessor[node] = none;
+    }
+    touched.clear();
+    heap = {};
+    // Node 2 a + layer; crossing the ray switches the layer.
+    const std::uint32_t start = 2 * s, target = 2 * s + 1;
+    distance[start] = 0;
+    touched.push_back(start);
+    heap.emplace(0.0, start);
+    while (!heap.empty()) {
+      const auto [d, node] = heap.top();
+      heap.pop();
+      if (d >= bound)
+        break;
+      if (d > distance[node])
+        continue;
+      if (node == target) {
+        bound = d;
+        best.clear();
+        for (std::uint32_t x = predecessor[target]; x != start; x = predecessor[x])
+          best.push_back(x / 2);
+        best.push_back(s);
+        std::reverse(best.begin(), best.end());
+        break;
+      }
+      const std::uint32_t a = node / 2, layer = node % 2;
+      for (std::size_t k = graph.offsets[a]; k < graph.offsets[a + 1]; ++k) {
+        const std::uint32_t b = graph.targets[k];
+        const double nd = d + graph.lengths[k];
+        // The walk still has to come back from b to s, and it passes through b.
+        if (belt[b] >= bound ||
+            nd + std::sqrt(CGAL::squared_distance(positions[b], positions[s])) >= bound)
+          continue;
+        const std::uint32_t next = 2 * b + (graph.crossing[k] ? 1 - layer : layer);
+        if (nd < distance[next]) {
+          if (distance[next] == infinity)
+            touched.push_back(next);
+          distance[next] = nd;
+          predecessor[next] = node;
+          heap.emplace(nd, next);
+        }
+      }
+    }
+  }
+  return best;
+}
+
+/// Cuts a closed walk at a repeated vertex into two closed walks, keeping the one with an odd
+/// number of crossings (the parities of the parts add up), until the walk is a simple cycle.
+/// Only zero-length edges (duplicate points) can make a shortest walk repeat a vertex.
+void make_simple(std::vector<std::uint32_t>& walk, const std::vector<Point_2>& positions,
+                 const Point_2& centre)
+{
+  for (bool repeated = true; repeated;) {
+    repeated = false;
+    std::unordered_map<std::uint32_t, std::size_t> seen;
+    for (std::size_t j = 0; j < walk.size() && !repeated; ++j) {
+      const auto [it, inserted] = seen.emplace(walk[j], j);
+      if (inserted)
+        continue;
+      const auto i = static_cast<std::ptrdiff_t>(it->second);
+      const auto end = static_cast<std::ptrdiff_t>(j);
+      bool odd = false;
+      for (std::ptrdiff_t k = i; k < end; ++k)
+        odd = odd != crosses_ray(positions[walk[k]], positions[walk[k + 1]], centre);
+      if (odd)
+        walk = std::vector<std::uint32_t>(walk.begin() + i, walk.begin() + end);
+      else
+        walk.erase(walk.begin() + i, walk.begin() + end);
+      repeated = true;
+    }
+  }
+}
+
+/// B_min around the centre of the matched gap. B_initial is a closed walk of the region graph
+/// crossing the ray an odd number of times (the centre is inside the polygon): it is the
+/// incumbent, replaced only by a strictly shorter cycle.
+void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
+                        Cycle_analysis& analysis, const Gap& gap, Local_index& local)
+{
+  Topological_boundary& result = analysis.boundary;
+  result.is_hole = true;
+  result.empty_radius = gap.radius;
+  result.centre = analysis.frame.lift(gap.centre);
+  const Region& region = analysis.region;
+  for (std::uint32_t a = 0; a < region.ids.size(); ++a)
+    local.set(region.ids[a], a);
+  Region_graph graph;
+  graph.offsets.push_back(0);
+  for (std::uint32_t a = 0; a < region.ids.size(); ++a) {
+    const Point_id p = region.ids[a];
+    for (Point_id q : complex.neighbors(p)) {
+      const std::uint32_t b = local[q];
+      if (b == Local_index::unseen)
+        continue;
+      graph.targets.push_back(b);
+      // From the coordinates: neighbours have nearby ids, edge ids are scattered.
+      graph.lengths.push_back(distance(points[p], points[q]));
+      graph.crossing.push_back(crosses_ray(region.positions[a], region.positions[b], gap.centre));
+    }
+    graph.offsets.push_back(graph.targets.size());
+  }
+  local.clear();
+  // Region vertices are at least gap.radius from c and projected edges at most epsilon long,
+  // so no edge comes closer to c than this.
+  const double epsilon = complex.epsilon();
+  const double inner = std::sqrt(std::max(0.0, gap.radius * gap.radius - epsilon * epsilon / 4));
+  std::vector<std::uint32_t> cycle =
+      shortest_odd_cycle(graph, region.positions, gap.centre, inner, analysis.initial_length);
+  if (cycle.empty()) {
+    result.minimal = result.initial;
+    return;
+  }
+  make_simple(cycle, region.positions, gap.centre);
+  for (std::uint32_t r : cycle)
+    result.minimal.push_back(region.ids[r]);
+}
+
+} // namespace
+
+std::vector<Topological_boundary> extract_topological_boundaries(const Point_coordinates& points,
+                                                                 const Rips_complex_2& complex,
+                                                                 const Persistence& persistence,
+                                                                 Execution execution)
+{
+  if (points.size() != complex.number_of_vertices())
+    throw std::invalid_argument("extract_topological_boundaries: the cloud has " +
+                                std::to_string(points.size()) + " points, the complex " +
+                                std::to_string(complex.number_of_vertices()) + " vertices");
+  for (const std::vector<Edge_id>* edges :
+       {&persistence.forest_edges, &persistence.essential_edges})
+    for (Edge_id e : *edges)
+      if (e >= complex.number_of_edges())
+        throw std::invalid_argument("extract_topological_boundaries: persistence names edge " +
+                                    std::to_string(e) + ", the complex has " +
+                                    std::to_string(complex.number_of_edges()));
+  const std::size_t k = persistence.essential_edges.size();
+  if (k == 0)
+    return {};
+  const Rooted_forest forest(complex, persistence.forest_edges);
+  for (Edge_id e : persistence.essential_edges)
+    if (!forest.same_tree(complex.edges()[e].u, complex.edges()[e].v))
+      throw std::invalid_argument("extract_topological_boundaries: essential edge " +
+                                  std::to_string(e) + " joins two trees of the forest");
+  std::vector<Cycle_analysis> analyses(k);
+  Scratch scratch([&points] { return Local_index(points.size()); });
+  internal::parallel_for(k, execution, [&](std::size_t i) {
+    analyses[i] =
+        analyse_cycle(points, complex, forest, persistence.essential_edges[i], scratch.local());
+  });
+  const std::vector<std::uint32_t> matched = match_holes(analyses);
+  std::vector<Topological_boundary> boundaries(k);
+  internal::parallel_for(k, execution, [&](std::size_t i) {
+    if (matched[i] != none)
+      find_minimal_cycle(points, complex, analyses[i], analyses[i].gaps[matched[i]],
+                         scratch.local());
+    boundaries[i] = std::move(analyses[i].boundary);
+    analyses[i] = Cycle_analysis();
+  });
+  return boundaries;
+}
+
+} // namespace holes3d

@@ -1,0 +1,281 @@
+#!/usr/bin/env bash
+# End-to-end tests of the holes3d command line: bad inputs and parameters must exit with code 2
+# and one clear message; good inputs in every format must agree.
+#   run_cli_tests.sh HOLES3D_BINARY [DATA_DIR]
+set -u
+bin=$1
+data_dir=${2:-}
+here=$(cd "$(dirname "$0")" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+
+pass() { echo "PASS $1"; passed=$((passed + 1)); }
+fail() { echo "FAIL $1: $2"; failed=$((failed + 1)); }
+
+# run ARGS...: runs the binary, leaves rc, $tmp/out, $tmp/err.
+run() {
+  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+}
+
+# expect_error NAME PATTERN ARGS...: exit code 2, nothing on stdout, one stderr line that starts
+# with "holes3d: error: " and matches the extended regular expression PATTERN.
+expect_error() {
+  local name=$1 pattern=$2
+  shift 2
+  run "$@"
+  local err
+  err=$(head -c 600 "$tmp/err")
+  if [ "$rc" -ne 2 ]; then
+    fail "$name" "exit code $rc, expected 2; stderr: $err"
+  elif [ -s "$tmp/out" ]; then
+    fail "$name" "stdout is not empty: $(head -c 200 "$tmp/out")"
+  elif [ "$(wc -l <"$tmp/err")" -ne 1 ]; then
+    fail "$name" "expected one stderr line, got: $err"
+  elif ! grep -q '^holes3d: error: ' "$tmp/err"; then
+    fail "$name" "message does not start with 'holes3d: error: ': $err"
+  elif ! grep -Eq -- "$pattern" "$tmp/err"; then
+    fail "$name" "message does not match /$pattern/: $err"
+  else
+    pass "$name"
+  fi
+}
+
+# json_field KEY: the value of KEY in the last stdout line, as JSON.
+json_field() {
+  tail -n 1 "$tmp/out" | python3 -c 'import json,sys; print(json.dumps(json.loads(sys.stdin.read())[sys.argv[1]]))' "$1"
+}
+
+# The JSON without the run-dependent keys, for comparing runs.
+json_result() {
+  tail -n 1 "$tmp/out" | python3 -c '
+import json, sys
+d = json.loads(sys.stdin.read())
+for key in ("cloud", "seconds", "out"):
+    d.pop(key, None)
+print(json.dumps(d, sort_keys=True))'
+}
+
+if [ ! -x "$bin" ]; then
+  echo "FAIL the holes3d binary '$bin' is not an executable file"
+  echo "0 passed, 1 failed"
+  exit 1
+fi
+
+in=$tmp/in
+mkdir "$in"
+if ! n=$(python3 "$here/make_inputs.py" "$in"); then
+  echo "FAIL make_inputs.py"
+  echo "0 passed, 1 failed"
+  exit 1
+fi
+
+# ---------------------------------------------------------------- files
+expect_error "missing file" "$in/missing.ply: no such file" betti "$in/missing.ply"
+expect_error "directory" "$in/dir.ply: is a directory" betti "$in/dir.ply"
+expect_error "empty file" "$in/empty.ply: the file is empty" betti "$in/empty.ply"
+expect_error "unknown extension" "cloud.txt: unknown extension '.txt'; supported: .ply, .xyz, .off" \
+  betti "$in/cloud.txt"
+expect_error "no extension" "noextension: no file extension; supported: .ply" betti "$in/noextension"
+expect_error "only comments" "comments_only.xyz: the file holds no points" betti "$in/comments_only.xyz"
+
+# ---------------------------------------------------------------- PLY
+expect_error "ply: unknown property type" "bad_type.ply: PLY header line 5: unknown property type 'floot'" \
+  betti "$in/bad_type.ply"
+expect_error "ply: no end_header" "no_end_header.ply: malformed PLY header: no 'end_header'" \
+  betti "$in/no_end_header.ply"
+expect_error "ply: no z property" "no_z.ply: .*no 'z' property" betti "$in/no_z.ply"
+expect_error "ply: integer coordinates" "int_x.ply: PLY vertex property 'x' is of type int; only float and double" \
+  betti "$in/int_x.ply"
+expect_error "ply: unknown format" "bad_format.ply: PLY header line 2: unknown format 'binary_middle_endian'" \
+  betti "$in/bad_format.ply"
+expect_error "ply: property before element" "property_first.ply: PLY header line 3: 'property' before any 'element'" \
+  betti "$in/property_first.ply"
+expect_error "ply: truncated binary" "truncated.ply: truncated binary PLY: the header declares $n vertices of 12 bytes.*$((n - 1)) complete vertices" \
+  betti "$in/truncated.ply"
+expect_error "ply: binary, more vertices declared" "more_declared_binary.ply: truncated binary PLY: the header declares $((n + 100)) vertices" \
+  betti "$in/more_declared_binary.ply"
+expect_error "ply: ascii, more vertices declared" "more_declared_ascii.ply: the header declares $((n + 100)) vertices, the file ends after $n" \
+  betti "$in/more_declared_ascii.ply"
+expect_error "ply: ascii, fewer vertices declared" "fewer_declared_ascii.ply: line [0-9]+: data after the $((n - 5)) declared vertices" \
+  betti "$in/fewer_declared_ascii.ply"
+expect_error "ply: binary, trailing bytes" "trailing_bytes.ply: 4 bytes follow the $n declared vertices" \
+  betti "$in/trailing_bytes.ply"
+expect_error "ply: ascii, two vertices per line" "two_per_line.ply: line 9: vertex 0: 6 values, the header declares fewer" \
+  betti "$in/two_per_line.ply"
+expect_error "ply: ascii, short line" "short_line.ply: line 10: vertex 1: too few values" betti "$in/short_line.ply"
+expect_error "ply: ascii, float overflow" "float_overflow.ply: line 10: vertex 1: coordinate x is '1e39', out of the range of float" \
+  betti "$in/float_overflow.ply"
+expect_error "ply: not a PLY file" "garbage.ply: not a PLY file: the first line is not 'ply'" betti "$in/garbage.ply"
+expect_error "ply: ascii NaN" "nan_ascii.ply: line 12: vertex 3: coordinate y is NaN" betti "$in/nan_ascii.ply"
+expect_error "ply: binary NaN" "nan_binary.ply: vertex 5: coordinate y is NaN" betti "$in/nan_binary.ply"
+expect_error "ply: binary Inf" "inf_binary.ply: vertex 7: coordinate x is infinite" betti "$in/inf_binary.ply"
+expect_error "ply: 2 points" "two_points.ply: only 2 points; at least 3 are needed" betti "$in/two_points.ply"
+
+# ---------------------------------------------------------------- XYZ and OFF
+expect_error "xyz: NaN" "nan.xyz: point 1 \(line 2\): coordinate y is NaN" betti "$in/nan.xyz"
+expect_error "xyz: Inf" "inf.xyz: point 2 \(line 3\): coordinate z is infinite" betti "$in/inf.xyz"
+expect_error "xyz: word" "word.xyz: line 3: coordinate y of point 2: 'abc' is not a number" betti "$in/word.xyz"
+expect_error "xyz: four values" "four_values.xyz: line 3: expected 3 or 6 numbers" betti "$in/four_values.xyz"
+expect_error "xyz: count line mismatch" "count_mismatch.xyz: the first line declares 5 points, the file holds 3" \
+  betti "$in/count_mismatch.xyz"
+expect_error "xyz: binary garbage" "garbage.xyz: line 1: " betti "$in/garbage.xyz"
+expect_error "xyz: 2 points" "two_points.xyz: only 2 points; at least 3 are needed" betti "$in/two_points.xyz"
+expect_error "off: bad header" "bad_header.off: line 1: not an OFF file" betti "$in/bad_header.off"
+expect_error "off: fewer vertices" "short.off: the header declares 10 vertices, the file ends after 3" \
+  betti "$in/short.off"
+expect_error "off: NaN" "nan.off: vertex 2 \(line 5\): coordinate y is NaN" betti "$in/nan.off"
+
+# ---------------------------------------------------------------- parameters
+good=$in/good_le.ply
+expect_error "radius 0" "--radius: must be positive, got '0'" betti "$good" --radius 0
+expect_error "radius -1" "--radius: must be positive, got '-1'" betti "$good" --radius -1
+expect_error "radius=-1" "--radius: must be positive, got '-1'" betti "$good" --radius=-1
+expect_error "radius abc" "--radius: 'abc' is not a number" betti "$good" --radius abc
+expect_error "radius 1.5x" "--radius: '1.5x' is not a number" betti "$good" --radius 1.5x
+expect_error "radius nan" "--radius: must be a finite number, got 'nan'" betti "$good" --radius nan
+expect_error "radius inf" "--radius: must be a finite number, got 'inf'" betti "$good" --radius inf
+expect_error "radius 1e999" "--radius: '1e999' is out of the range" betti "$good" --radius 1e999
+expect_error "radius huge" "--radius 1e\+09 would put about [0-9]+ points in each neighbourhood.*a --radius up to about [0-9.e+-]+ fits" \
+  betti "$good" --radius 1e9
+expect_error "k 0" "--k: must be at least 1, got '0'" betti "$good" --k 0
+expect_error "k -3" "--k: must be an integer >= 1, got '-3'" betti "$good" --k=-3
+expect_error "k 2.5" "--k: must be an integer >= 1, got '2.5'" betti "$good" --k 2.5
+expect_error "k huge" "--k: '99999999999999999999999' is too large" betti "$good" --k 99999999999999999999999
+expect_error "threads 0" "--threads: must be at least 1, got '0'" betti "$good" --threads 0
+expect_error "threads abc" "--threads: must be an integer >= 1, got 'abc'" betti "$good" --threads abc
+expect_error "no command" "subcommand" 
+expect_error "unknown command" "holes" holes "$good"
+expect_error "unknown option" "--frobnicate" betti "$good" --frobnicate
+expect_error "missing cloud" "CLOUD" betti
+expect_error "cycles without --out" "--out" cycles "$good"
+expect_error "out: missing directory" "$in/nowhere/c.txt: cannot create the output file: No such file or directory" \
+  cycles "$good" --out "$in/nowhere/c.txt"
+expect_error "out: parent is a file" "$in/not_a_dir/c.txt: cannot create the output file: Not a directory" \
+  cycles "$good" --out "$in/not_a_dir/c.txt"
+expect_error "out: is a directory" "$in/dir.ply: is a directory; --out needs a file name" \
+  cycles "$good" --out "$in/dir.ply"
+# The output is checked before the input is even read.
+expect_error "out: checked first" "$in/nowhere/c.txt: cannot create" \
+  cycles "$in/missing.ply" --out "$in/nowhere/c.txt"
+
+# ---------------------------------------------------------------- good inputs
+run betti "$good"
+if [ "$rc" -ne 0 ]; then
+  fail "binary PLY" "exit code $rc: $(cat "$tmp/err")"
+  reference=""
+else
+  reference=$(json_result)
+  keys_ok=$(tail -n 1 "$tmp/out" | python3 -c '
+import json, sys
+d = json.loads(sys.stdin.read())
+need = ["points", "spacing", "radius", "k", "edges", "triangles", "beta0", "beta1",
+        "essential_edges", "seconds"]
+seconds = ["read", "neighborhood", "rips", "persistence", "total"]
+ok = all(k in d for k in need) and all(k in d["seconds"] for k in seconds)
+ok = ok and d["beta0"] == 1 and d["beta1"] == 1 and d["points"] == int(sys.argv[1])
+ok = ok and len(d["essential_edges"]) == 1
+ok = ok and all(0 <= u < v < d["points"] for u, v in d["essential_edges"])
+print("yes" if ok else "no: " + json.dumps(d))' "$n")
+  if [ "$keys_ok" = yes ]; then pass "binary PLY: JSON keys, beta0 = 1, beta1 = 1"; else fail "binary PLY: JSON" "$keys_ok"; fi
+  if grep -q '^holes3d: reading' "$tmp/err"; then
+    fail "no progress lines off a terminal" "$(cat "$tmp/err")"
+  elif grep -q 'beta1 *1' "$tmp/err"; then
+    pass "summary on stderr, no progress lines off a terminal"
+  else
+    fail "summary on stderr" "$(cat "$tmp/err")"
+  fi
+fi
+
+for file in good_ascii.ply good_be_double.ply good_faces.PLY good_normals.xyz good_count.xyz good.off good_noff.off; do
+  run betti "$in/$file"
+  if [ "$rc" -ne 0 ]; then
+    fail "$file" "exit code $rc: $(cat "$tmp/err")"
+  elif [ "$(json_result)" != "$reference" ]; then
+    fail "$file" "result differs from the binary PLY: $(json_result)"
+  else
+    pass "$file: same result as the binary PLY"
+  fi
+done
+
+run betti "$good" --threads 1
+if [ "$rc" -eq 0 ] && [ "$(json_result)" = "$reference" ]; then
+  pass "--threads 1: same result"
+else
+  fail "--threads 1" "rc $rc: $(json_result)"
+fi
+
+run betti "$in/duplicates.xyz"
+if [ "$rc" -eq 0 ] && [ "$(json_field beta1)" = 1 ] && [ "$(json_field beta0)" = 1 ]; then
+  pass "duplicate points accepted"
+else
+  fail "duplicate points" "rc $rc: $(head -c 300 "$tmp/err")"
+fi
+
+run betti "$good" --radius 2.2 --k 6 -q
+if [ "$rc" -eq 0 ] && [ "$(json_field radius)" = 2.2 ] && [ "$(json_field k)" = 6 ] && [ ! -s "$tmp/err" ]; then
+  pass "--radius, --k, --quiet"
+else
+  fail "--radius, --k, --quiet" "rc $rc: $(head -c 300 "$tmp/err") $(json_field radius)"
+fi
+
+cycles_file=$in/out/cycles.txt
+mkdir "$in/out"
+run cycles "$good" --out "$cycles_file"
+if [ "$rc" -ne 0 ]; then
+  fail "cycles" "exit code $rc: $(cat "$tmp/err")"
+else
+  check=$(python3 - "$cycles_file" "$n" "$(tail -n 1 "$tmp/out")" <<'PY'
+import json, sys
+lines = open(sys.argv[1]).read().splitlines()
+n = int(sys.argv[2])
+d = json.loads(sys.argv[3])
+problems = []
+if len(lines) != 1:
+    problems.append("%d lines" % len(lines))
+for line in lines:
+    words = line.split()
+    if words[0] != "unknown":
+        problems.append("line starts with " + words[0])
+    ids = [int(w) for w in words[1:]]
+    if len(ids) < 3 or len(set(ids)) != len(ids) or not all(0 <= i < n for i in ids):
+        problems.append("bad ids " + line[:80])
+if d.get("cycles") != 1 or d.get("not_holes") != 0 or d.get("beta1") != 1:
+    problems.append("json " + json.dumps(d))
+print("; ".join(problems) or "ok")
+PY
+)
+  if [ "$check" = ok ]; then pass "cycles: one 'unknown' line with valid ids"; else fail "cycles" "$check"; fi
+  leftovers=$(ls "$in/out" | grep -v '^cycles.txt$')
+  if [ -z "$leftovers" ]; then pass "cycles: no temporary file left"; else fail "cycles: temporary left" "$leftovers"; fi
+fi
+# A failed run leaves neither the output nor a temporary.
+run cycles "$in/nan.xyz" --out "$in/out/failed.txt"
+if [ "$rc" -eq 2 ] && [ "$(ls "$in/out")" = cycles.txt ]; then
+  pass "cycles: failed run writes nothing"
+else
+  fail "cycles: failed run" "rc $rc, files: $(ls "$in/out")"
+fi
+
+run --help
+if [ "$rc" -eq 0 ] && grep -q betti "$tmp/out" && grep -q cycles "$tmp/out"; then pass "--help"; else fail "--help" "rc $rc"; fi
+run betti --help
+if [ "$rc" -eq 0 ] && grep -q -- --radius "$tmp/out" && grep -q -- --threads "$tmp/out"; then pass "betti --help"; else fail "betti --help" "rc $rc"; fi
+run cycles --help
+if [ "$rc" -eq 0 ] && grep -q -- --out "$tmp/out"; then pass "cycles --help"; else fail "cycles --help" "rc $rc"; fi
+run --version
+if [ "$rc" -eq 0 ] && grep -Eq '^holes3d [0-9]+\.[0-9]+\.[0-9]+' "$tmp/out"; then pass "--version"; else fail "--version" "rc $rc: $(cat "$tmp/out")"; fi
+
+if [ -n "$data_dir" ]; then
+  run betti "$data_dir/plane_holes.ply"
+  if [ "$rc" -eq 0 ] && [ "$(json_field beta0)" = 1 ] && [ "$(json_field beta1)" = 3 ]; then
+    pass "bundled example: beta0 = 1, beta1 = 3"
+  else
+    fail "bundled example" "rc $rc: $(tail -n 1 "$tmp/out") $(head -c 300 "$tmp/err")"
+  fi
+fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
