@@ -2,6 +2,7 @@
 // persistence (plain, or after edge collapse) on the same points and radius.
 //
 //   betti_benchmark --points N --tool holes3d|gudhi|gudhi-collapse [--threads T]
+//                   [--order grid|shuffled]
 //
 // Prints one line `tool=... points=... key=value ...`. Peak memory is the resident high-water
 // mark of the measured part alone: the peak is reset (/proc/self/clear_refs) once the input is
@@ -61,6 +62,14 @@ holes3d::Point_coordinates plane(std::size_t n)
   for (int i = 0; i < 5; ++i)
     holes.push_back({side * (0.15 + 0.17 * i), side * (0.25 + 0.12 * i), side * 0.03 + 3});
   return holes3d::test::plane_with_holes(side, 1.0, holes, 42);
+}
+
+// Scans arrive in no particular order: a seeded Fisher-Yates shuffle.
+void shuffle(holes3d::Point_coordinates& points)
+{
+  holes3d::test::Random random(7);
+  for (std::size_t i = points.size(); i > 1; --i)
+    std::swap(points[i - 1], points[random.next() % i]);
 }
 
 int run_holes3d(const holes3d::Point_coordinates& points, holes3d::Execution execution)
@@ -147,6 +156,7 @@ int main(int argc, char** argv)
   std::size_t n = 20000;
   std::string tool = "holes3d";
   int threads = 0;
+  bool shuffled = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string option = argv[i];
     if (option == "--points")
@@ -155,12 +165,16 @@ int main(int argc, char** argv)
       tool = argv[i + 1];
     else if (option == "--threads")
       threads = std::atoi(argv[i + 1]);
+    else if (option == "--order")
+      shuffled = std::string(argv[i + 1]) == "shuffled";
   }
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   threads);
-  const holes3d::Point_coordinates points = plane(n);
+  holes3d::Point_coordinates points = plane(n);
+  if (shuffled)
+    shuffle(points);
   if (tool == "holes3d")
     return run_holes3d(points, threads == 1 ? holes3d::Execution::sequential
                                             : holes3d::Execution::parallel);

@@ -7,6 +7,8 @@
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
 
 #include <boost/iterator/counting_iterator.hpp>
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -75,10 +78,22 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
   const std::size_t n = points.size();
   const std::size_t k = std::min(options.k, n - 1);
 
+  // The tree holds the points in Hilbert order and the queries run in that order: scans come
+  // shuffled, and neighbouring queries then touch neighbouring memory. Slot j holds point
+  // order[j]; everything stored below is indexed by point id, so the order never shows.
   std::vector<Point_3> cgal_points;
   cgal_points.reserve(n);
   for (const auto& p : points)
     cgal_points.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::size_t> hilbert(n); // the adapter's key type
+  std::iota(hilbert.begin(), hilbert.end(), std::size_t(0));
+  CGAL::hilbert_sort(
+      hilbert.begin(), hilbert.end(),
+      CGAL::Spatial_sort_traits_adapter_3<Kernel, Point_map>(Point_map(cgal_points.data())),
+      CGAL::Hilbert_sort_middle_policy());
+  const std::vector<Point_id> order(hilbert.begin(), hilbert.end());
+  for (std::size_t j = 0; j < n; ++j)
+    cgal_points[j] = Point_3(points[order[j]][0], points[order[j]][1], points[order[j]][2]);
   const Point_map point_map(cgal_points.data());
   Tree tree(boost::counting_iterator<Point_id>(0),
             boost::counting_iterator<Point_id>(static_cast<Point_id>(n)), Tree::Splitter(),
@@ -89,8 +104,8 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
   // Pass 1: the per-point spacing, CGAL's definition (the mean over the 7 nearest points, the
   // query itself included).
   std::vector<double> spacing(n);
-  internal::parallel_for(n, execution, [&](std::size_t i) {
-    K_neighbor_search search(tree, cgal_points[i], static_cast<unsigned int>(spacing_neighbors + 1),
+  internal::parallel_for(n, execution, [&](std::size_t j) {
+    K_neighbor_search search(tree, cgal_points[j], static_cast<unsigned int>(spacing_neighbors + 1),
                              0, true, distance);
     std::size_t found = 0;
     double sum = 0;
@@ -98,7 +113,7 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
       sum += std::sqrt(neighbor.second);
       ++found;
     }
-    spacing[i] = sum / static_cast<double>(found);
+    spacing[order[j]] = sum / static_cast<double>(found);
   });
   double spacing_sum = 0;
   for (double s : spacing)
@@ -116,20 +131,21 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
   // widened to the k-th nearest distance. Search radii are widened a little; membership is
   // decided on our own squared distances.
   std::vector<std::vector<Point_id>> rows(n);
-  internal::parallel_for(n, execution, [&](std::size_t i) {
+  internal::parallel_for(n, execution, [&](std::size_t j) {
+    const Point_id i = order[j];
     std::vector<std::pair<double, Point_id>> by_distance;
     const auto gather = [&](double radius) {
       std::vector<Point_id> candidates;
       tree.search(std::back_inserter(candidates),
-                  Fuzzy_sphere(cgal_points[i], radius * (1 + 1e-9) + 1e-300, 0, Traits(point_map)));
+                  Fuzzy_sphere(cgal_points[j], radius * (1 + 1e-9) + 1e-300, 0, Traits(point_map)));
       by_distance.clear();
-      for (Point_id q : candidates)
-        if (q != i)
-          by_distance.emplace_back(squared_distance(points[i], points[q]), q);
+      for (Point_id slot : candidates)
+        if (order[slot] != i)
+          by_distance.emplace_back(squared_distance(points[i], points[order[slot]]), order[slot]);
     };
     gather(epsilon);
     if (by_distance.size() < k) {
-      K_neighbor_search search(tree, cgal_points[i], static_cast<unsigned int>(k + 1), 0, true,
+      K_neighbor_search search(tree, cgal_points[j], static_cast<unsigned int>(k + 1), 0, true,
                                distance);
       double kth = 0;
       for (const auto& neighbor : search)

@@ -18,10 +18,14 @@ namespace holes3d {
 
 namespace {
 
-bool filtration_less(const Rips_edge& a, const Rips_edge& b)
+// A function object, not a function pointer, so that the sort inlines the comparison.
+struct Filtration_less
 {
-  return std::tie(a.length, a.u, a.v) < std::tie(b.length, b.u, b.v);
-}
+  bool operator()(const Rips_edge& a, const Rips_edge& b) const
+  {
+    return std::tie(a.length, a.u, a.v) < std::tie(b.length, b.u, b.v);
+  }
+};
 
 } // namespace
 
@@ -74,10 +78,10 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
   // A total order: any sort gives the same sequence.
 #ifdef CGAL_LINKED_WITH_TBB
   if (execution == Execution::parallel)
-    tbb::parallel_sort(edges.begin(), edges.end(), filtration_less);
+    tbb::parallel_sort(edges.begin(), edges.end(), Filtration_less());
   else
 #endif
-    std::sort(edges.begin(), edges.end(), filtration_less);
+    std::sort(edges.begin(), edges.end(), Filtration_less());
 
   // Per-vertex adjacency with edge ids, rows sorted by neighbour id.
   std::vector<std::size_t>& offsets = complex.offsets_;
