@@ -26,9 +26,7 @@ std::string count(double value)
 
 std::string bytes_text(double bytes)
 {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
-  return text;
+  return number(bytes / 1e9) + " GB";
 }
 
 // Two significant digits, rounded down: a suggested radius must stay within the budget.

@@ -117,6 +117,8 @@ write("four_values.xyz", "0 0 0\n1 0 0\n0 1 0 7\n")
 write("count_mismatch.xyz", "5\n0 0 0\n1 0 0\n0 1 0\n")
 write("two_points.xyz", "0 0 0\n1 0 0\n")
 write("two_points.ply", binary_ply(points[:2]))
+# One point far away inflates the average spacing, hence the default radius, to the whole cloud.
+write("outlier.ply", binary_ply(points + [(1e6, 0.0, 0.0)]))
 write("comments_only.xyz", "# nothing here\n\n")
 write("bad_header.off", "PLY\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
 write("short.off", "OFF\n10 0 0\n0 0 0\n1 0 0\n0 1 0\n")

@@ -140,6 +140,8 @@ expect_error "radius inf" "--radius: must be a finite number, got 'inf'" betti "
 expect_error "radius 1e999" "--radius: '1e999' is out of the range" betti "$good" --radius 1e999
 expect_error "radius huge" "--radius 1e\+09 would put about [0-9]+ points in each neighbourhood.*a --radius up to about [0-9.e+-]+ fits" \
   betti "$good" --radius 1e9
+expect_error "default radius inflated by an outlier" "the default radius \(2.5 x spacing, about [0-9.e+]+\) would put about [0-9]+ points in each neighbourhood.*outliers" \
+  betti "$in/outlier.ply"
 expect_error "k 0" "--k: must be at least 1, got '0'" betti "$good" --k 0
 expect_error "k -3" "--k: must be an integer >= 1, got '-3'" betti "$good" --k=-3
 expect_error "k 2.5" "--k: must be an integer >= 1, got '2.5'" betti "$good" --k 2.5
