@@ -49,31 +49,37 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
     return dx * dx + dy * dy + dz * dz;
   };
 
-  // Edges u < v within epsilon, gathered per vertex u into disjoint slots.
-  std::vector<std::size_t> count(n + 1, 0);
+  // Edges u < v within epsilon, gathered per vertex u into disjoint slots ("row order"), and the
+  // degree of every vertex in the complex.
+  const auto within = [&](Point_id a, Point_id b) { return squared_distance(a, b) <= epsilon2; };
+  std::vector<std::size_t> upper(n + 1, 0), degree(n + 1, 0);
   internal::parallel_for(n, execution, [&](std::size_t u) {
-    std::size_t c = 0;
+    std::size_t above = 0, all = 0;
     for (Point_id v : graph.neighbors(static_cast<Point_id>(u)))
-      c += (v > u && squared_distance(static_cast<Point_id>(u), v) <= epsilon2);
-    count[u + 1] = c;
+      if (within(static_cast<Point_id>(u), v)) {
+        above += (v > u);
+        ++all;
+      }
+    upper[u + 1] = above;
+    degree[u + 1] = all;
   });
-  std::partial_sum(count.begin(), count.end(), count.begin());
-  if (count[n] > std::size_t(std::numeric_limits<Edge_id>::max()))
+  std::partial_sum(upper.begin(), upper.end(), upper.begin());
+  if (upper[n] > std::size_t(std::numeric_limits<Edge_id>::max()))
     throw std::invalid_argument("build_rips_complex_2: more edges than 32-bit ids can name");
 
   Rips_complex_2 complex;
   complex.epsilon_ = epsilon;
   std::vector<Rips_edge>& edges = complex.edges_;
-  edges.resize(count[n]);
+  edges.resize(upper[n]);
+  std::vector<Point_id> upper_end(upper[n]); // the v of each edge, in row order
   internal::parallel_for(n, execution, [&](std::size_t u) {
-    std::size_t slot = count[u];
-    for (Point_id v : graph.neighbors(static_cast<Point_id>(u))) {
-      if (v <= u)
-        continue;
-      const double d2 = squared_distance(static_cast<Point_id>(u), v);
-      if (d2 <= epsilon2)
-        edges[slot++] = Rips_edge{static_cast<Point_id>(u), v, std::sqrt(d2)};
-    }
+    std::size_t slot = upper[u];
+    for (Point_id v : graph.neighbors(static_cast<Point_id>(u)))
+      if (v > u && within(static_cast<Point_id>(u), v)) {
+        upper_end[slot] = v;
+        edges[slot++] = Rips_edge{static_cast<Point_id>(u), v,
+                                  std::sqrt(squared_distance(static_cast<Point_id>(u), v))};
+      }
   });
   // A total order: any sort gives the same sequence.
 #ifdef CGAL_LINKED_WITH_TBB
@@ -83,34 +89,32 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
 #endif
     std::sort(edges.begin(), edges.end(), Filtration_less());
 
-  // Per-vertex adjacency with edge ids, rows sorted by neighbour id.
+  // row_slot(u, v): the row-order position of edge {u, v}, u < v; rank maps it to the edge id.
+  const auto row_slot = [&](Point_id u, Point_id v) {
+    const auto first = upper_end.begin() + static_cast<std::ptrdiff_t>(upper[u]);
+    const auto last = upper_end.begin() + static_cast<std::ptrdiff_t>(upper[u + 1]);
+    return static_cast<std::size_t>(std::lower_bound(first, last, v) - upper_end.begin());
+  };
+  std::vector<Edge_id> rank(edges.size());
+  internal::parallel_for(edges.size(), execution, [&](std::size_t e) {
+    rank[row_slot(edges[e].u, edges[e].v)] = static_cast<Edge_id>(e);
+  });
+
+  // Per-vertex adjacency: the graph row filtered to epsilon is already sorted by id.
   std::vector<std::size_t>& offsets = complex.offsets_;
-  offsets.assign(n + 1, 0);
-  for (const Rips_edge& e : edges) {
-    ++offsets[e.u + 1];
-    ++offsets[e.v + 1];
-  }
+  offsets = std::move(degree);
   std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
   complex.adjacent_.resize(offsets[n]);
   complex.incident_.resize(offsets[n]);
-  std::vector<std::size_t> cursor(offsets.begin(), offsets.end() - 1);
-  for (std::size_t id = 0; id < edges.size(); ++id) {
-    const Rips_edge& e = edges[id];
-    complex.adjacent_[cursor[e.u]] = e.v;
-    complex.incident_[cursor[e.u]++] = static_cast<Edge_id>(id);
-    complex.adjacent_[cursor[e.v]] = e.u;
-    complex.incident_[cursor[e.v]++] = static_cast<Edge_id>(id);
-  }
   internal::parallel_for(n, execution, [&](std::size_t p) {
-    const std::size_t first = offsets[p], last = offsets[p + 1];
-    std::vector<std::pair<Point_id, Edge_id>> row;
-    row.reserve(last - first);
-    for (std::size_t i = first; i < last; ++i)
-      row.emplace_back(complex.adjacent_[i], complex.incident_[i]);
-    std::sort(row.begin(), row.end());
-    for (std::size_t i = first; i < last; ++i) {
-      complex.adjacent_[i] = row[i - first].first;
-      complex.incident_[i] = row[i - first].second;
+    std::size_t slot = offsets[p];
+    std::size_t next_upper = upper[p];
+    for (Point_id q : graph.neighbors(static_cast<Point_id>(p))) {
+      if (!within(static_cast<Point_id>(p), q))
+        continue;
+      const std::size_t row = q > p ? next_upper++ : row_slot(q, static_cast<Point_id>(p));
+      complex.adjacent_[slot] = q;
+      complex.incident_[slot++] = rank[row];
     }
   });
   return complex;

@@ -17,7 +17,8 @@ class Random
 {
 public:
   explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
+  std::uint64_t next()
+  {
     std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
@@ -33,7 +34,8 @@ private:
 
 constexpr double pi = 3.14159265358979323846;
 
-inline Point_coordinates circle(std::size_t n, double radius, double x0 = 0, double y0 = 0) {
+inline Point_coordinates circle(std::size_t n, double radius, double x0 = 0, double y0 = 0)
+{
   Point_coordinates points;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = 2 * pi * static_cast<double>(i) / static_cast<double>(n);
@@ -49,7 +51,8 @@ struct Disc
 
 /// A jittered grid on [0, side]^2 (z = 0) with spacing h, without the points inside the discs.
 inline Point_coordinates plane_with_holes(double side, double h, const std::vector<Disc>& holes,
-                                          std::uint64_t seed = 1, double jitter = 0.2) {
+                                          std::uint64_t seed = 1, double jitter = 0.2)
+{
   Random random(seed);
   Point_coordinates points;
   const auto steps = static_cast<std::size_t>(side / h) + 1;
@@ -73,7 +76,8 @@ struct Cap
   std::array<double, 3> axis;
   double angle;
 };
-inline Point_coordinates sphere(std::size_t n, double radius, const std::vector<Cap>& caps = {}) {
+inline Point_coordinates sphere(std::size_t n, double radius, const std::vector<Cap>& caps = {})
+{
   Point_coordinates points;
   const double golden = pi * (3.0 - std::sqrt(5.0));
   for (std::size_t i = 0; i < n; ++i) {
@@ -97,7 +101,8 @@ inline Point_coordinates sphere(std::size_t n, double radius, const std::vector<
 /// A torus around the z axis sampled on a grid of (major x minor) angles, spaced so that
 /// neighbouring samples are about equally far apart along both directions on the outer side.
 inline Point_coordinates torus(std::size_t major_steps, std::size_t minor_steps,
-                               double major_radius, double minor_radius) {
+                               double major_radius, double minor_radius)
+{
   Point_coordinates points;
   for (std::size_t i = 0; i < major_steps; ++i) {
     const double u = 2 * pi * static_cast<double>(i) / static_cast<double>(major_steps);

@@ -17,7 +17,8 @@ struct Persistence_pair
   Edge_id edge;
   Triangle_key triangle;
 
-  friend bool operator==(const Persistence_pair& a, const Persistence_pair& b) {
+  friend bool operator==(const Persistence_pair& a, const Persistence_pair& b)
+  {
     return a.edge == b.edge && a.triangle == b.triangle;
   }
 };
