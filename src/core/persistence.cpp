@@ -13,9 +13,10 @@
 //   pair of every reduction (Bauer, "Ripser", 2021, section 3.5). With triangles ordered by
 //   (longest edge, apex), this is the triangle with longest edge e and the smallest apex;
 // - emergent pairs: a column whose pivot is nobody's pivot yet is reduced.
-// The apparent columns are final from the start, so reducing every column by them alone (phase
-// 1 below, in parallel) performs exactly the additions the standard reduction would perform
-// first; phase 2 then continues each column in the standard order with all stored columns.
+// The apparent columns are final from the start, and so are the columns of earlier batches:
+// reducing a batch's columns against them in parallel makes exactly the additions the standard
+// reduction would make, in the same order, so only the conflicts inside a batch are left to a
+// sequential pass (see reduce_optimised).
 // Negative edges never have a triangle with them as longest edge (the two other edges are older
 // and already connect the endpoints), so every such triangle belongs to a positive edge.
 #include <holes3d/core/persistence.h>
@@ -135,6 +136,16 @@ Triangle_key decode(Key k)
   return Triangle_key{static_cast<Edge_id>(k >> 32), static_cast<Point_id>(k & 0xffffffffu)};
 }
 
+/// Asks for the cache line at p ahead of its use (a hint only).
+void prefetch(const void* p)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 /// Pivot -> stored column, open addressing with linear probing. Only the columns that went
 /// through the reduction are here; apparent pivots are recognised from the per-edge apex array.
 class Pivot_table
@@ -162,13 +173,18 @@ public:
         return none;
     }
   }
-  void insert(Key k, std::uint32_t value)
+  /// Asks for the slot where k would be found.
+  void prefetch_slot(Key k) const { prefetch(&keys_[hash(k)]); }
+  /// Inserts k -> value unless k is present; returns whether it was inserted.
+  bool insert_if_absent(Key k, std::uint32_t value)
   {
     std::size_t slot = hash(k);
-    while (keys_[slot] != no_key)
-      slot = (slot + 1) & mask_;
+    for (; keys_[slot] != no_key; slot = (slot + 1) & mask_)
+      if (keys_[slot] == k)
+        return false;
     keys_[slot] = k;
     values_[slot] = value;
+    return true;
   }
   static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
@@ -183,16 +199,6 @@ private:
   std::size_t mask_ = 0;
   unsigned shift_ = 60;
 };
-
-/// Asks for the cache line at p ahead of its use (a hint only).
-void prefetch(const void* p)
-{
-#if defined(__GNUC__)
-  __builtin_prefetch(p);
-#else
-  (void)p;
-#endif
-}
 
 /// Calls f(w, uw, vw) for each common neighbour w of u and v in the complex, with the ids of the
 /// edges uw and vw, in increasing w order (a merge of the two sorted rows).
@@ -230,13 +236,14 @@ void coboundary(const Rips_complex_2& complex, Edge_id e, std::vector<Key>& out)
   std::sort(out.begin(), out.end());
 }
 
-/// Sorts `values` and keeps one copy of each value of odd multiplicity (a sum over Z/2).
+/// Sorts values[first, end) and keeps there one copy of each value of odd multiplicity (a sum
+/// over Z/2).
 template <class T>
-void cancel_pairs(std::vector<T>& values)
+void cancel_pairs(std::vector<T>& values, std::size_t first = 0)
 {
-  std::sort(values.begin(), values.end());
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < values.size();) {
+  std::sort(values.begin() + first, values.end());
+  std::size_t kept = first;
+  for (std::size_t i = first; i < values.size();) {
     std::size_t j = i + 1;
     while (j < values.size() && values[j] == values[i])
       ++j;
@@ -409,46 +416,160 @@ std::size_t find_apparent_pairs(const Rips_complex_2& complex, Execution executi
 /// How many entries of each reduced column are stored; the rest is regenerated when needed.
 constexpr std::size_t head_length = 8;
 
-/// Phase 1's result for a block of consecutive columns: each column reduced by the apparent
-/// columns, as its head (pivot first; empty for a zero column), the threshold up to which the
-/// head is complete, and the apparent edges added.
-struct Partial_block
+/// Reduced columns, each stored as its head (its first entries, pivot first), the threshold up
+/// to which the head is complete, and its terms: the edges whose coboundaries sum to it
+/// (Ripser's reduction matrix). The rest of a column is regenerated from its terms only when a
+/// reduction gets that far, which is rare. Storing whole columns took 250 MB on a 1M-point
+/// plane; regenerating them on every addition, three times the time.
+class Stored_columns
+{
+public:
+  /// Appends a column of the given head [first, last), threshold and terms.
+  template <class Edge_iterator>
+  void push_back(const Key* first, const Key* last, Key threshold, Edge_iterator terms_first,
+                 Edge_iterator terms_last)
+  {
+    heads_.insert(heads_.end(), first, last);
+    heads_end_.push_back(heads_.size());
+    thresholds_.push_back(threshold);
+    terms_.insert(terms_.end(), terms_first, terms_last);
+    terms_end_.push_back(terms_.size());
+  }
+  std::size_t size() const { return heads_end_.size(); }
+  const Key* head_begin(std::size_t c) const
+  {
+    return heads_.data() + (c == 0 ? 0 : heads_end_[c - 1]);
+  }
+  const Key* head_end(std::size_t c) const { return heads_.data() + heads_end_[c]; }
+  Key threshold(std::size_t c) const { return thresholds_[c]; }
+  const Edge_id* terms_begin(std::size_t c) const
+  {
+    return terms_.data() + (c == 0 ? 0 : terms_end_[c - 1]);
+  }
+  const Edge_id* terms_end(std::size_t c) const { return terms_.data() + terms_end_[c]; }
+
+private:
+  std::vector<Key> heads_;
+  std::vector<std::size_t> heads_end_;
+  std::vector<Key> thresholds_;
+  std::vector<Edge_id> terms_;
+  std::vector<std::size_t> terms_end_;
+};
+
+/// Reduces one column at a time against the apparent columns and the columns stored so far,
+/// which it only reads. Stops at the first pivot that no column owns.
+class Column_reducer
+{
+public:
+  Column_reducer(const Rips_complex_2& complex, const std::vector<Point_id>& apparent_apex,
+                 const Pivot_table& pivots, const Stored_columns& stored)
+      : complex_(complex), apparent_apex_(apparent_apex), pivots_(pivots), stored_(stored)
+  {
+  }
+
+  /// Starts the column of edge e from its coboundary.
+  void start(Edge_id e)
+  {
+    terms_.assign(1, e);
+    working_.clear();
+    coboundary(complex_, e, cofaces_);
+    working_.add(cofaces_.data(), cofaces_.data() + cofaces_.size());
+  }
+  /// Starts a column again from its terms [first, last) (its edge first), whose sum has no
+  /// entry below `pivot`.
+  void resume(const Edge_id* first, const Edge_id* last, Key pivot)
+  {
+    terms_.assign(first, last);
+    working_.clear();
+    add_coboundaries(first, last, pivot);
+  }
+  /// Adds owners' columns until the pivot is nobody's. Returns false for a zero column; else the
+  /// head (pivot first) and threshold are in head() and threshold().
+  bool reduce()
+  {
+    const auto expand = [this](Tail tail) {
+      add_coboundaries(stored_.terms_begin(tail.source), stored_.terms_end(tail.source),
+                       tail.threshold + 1);
+    };
+    for (Key pivot = working_.pop_pivot(expand); pivot != no_key;
+         pivot = working_.pop_pivot(expand)) {
+      const Triangle_key t = decode(pivot);
+      if (apparent_apex_[t.max_edge] == t.apex) {
+        terms_.push_back(t.max_edge);
+        coboundary(complex_, t.max_edge, cofaces_);
+        working_.add_owner(cofaces_, pivot);
+        continue;
+      }
+      const std::uint32_t owner = pivots_.find(pivot);
+      if (owner == Pivot_table::none) {
+        head_.assign(1, pivot);
+        threshold_ = working_.take_head(head_length - 1, head_);
+        return true;
+      }
+      terms_.insert(terms_.end(), stored_.terms_begin(owner), stored_.terms_end(owner));
+      working_.add(stored_.head_begin(owner), stored_.head_end(owner),
+                   Tail{stored_.threshold(owner), owner});
+      working_.add(&pivot, &pivot + 1); // cancels the owner's copy of the pivot
+    }
+    return false;
+  }
+  const std::vector<Key>& head() const { return head_; }
+  Key threshold() const { return threshold_; }
+  /// The terms of the column, its edge first, repetitions cancelled.
+  const std::vector<Edge_id>& terms()
+  {
+    cancel_pairs(terms_, 1);
+    return terms_;
+  }
+
+private:
+  /// Adds the entries from `from` on of the coboundaries of edges[first, last).
+  void add_coboundaries(const Edge_id* first, const Edge_id* last, Key from)
+  {
+    for (const Edge_id* e = first; e != last; ++e) {
+      // The rows are cache misses: request them all before the merges need them.
+      const Rips_edge& edge = complex_.edges()[*e];
+      prefetch(complex_.neighbors(edge.u).begin());
+      prefetch(complex_.incident_edges(edge.u).begin());
+      prefetch(complex_.neighbors(edge.v).begin());
+      prefetch(complex_.incident_edges(edge.v).begin());
+    }
+    for (const Edge_id* e = first; e != last; ++e) {
+      coboundary(complex_, *e, cofaces_);
+      const Key* first_key = cofaces_.data();
+      const Key* last_key = first_key + cofaces_.size();
+      working_.add(std::lower_bound(first_key, last_key, from), last_key);
+    }
+  }
+
+  const Rips_complex_2& complex_;
+  const std::vector<Point_id>& apparent_apex_;
+  const Pivot_table& pivots_;
+  const Stored_columns& stored_;
+  Working_column working_;
+  std::vector<Key> cofaces_, head_;
+  std::vector<Edge_id> terms_;
+  Key threshold_ = no_key;
+};
+
+/// Columns reduced in parallel, for one block of a batch: heads (empty for a zero column),
+/// thresholds and terms, concatenated.
+struct Reduced_block
 {
   std::vector<Key> heads;
   std::vector<std::size_t> heads_end;
   std::vector<Key> thresholds;
   std::vector<Edge_id> terms;
   std::vector<std::size_t> terms_end;
-};
-
-/// Reduces the coboundary of e by apparent columns only, which are final before the reduction
-/// starts: while the pivot is an apparent pair's triangle, add that edge's coboundary.
-void reduce_by_apparent_columns(const Rips_complex_2& complex,
-                                const std::vector<Point_id>& apparent_apex, Edge_id e,
-                                Working_column& working, std::vector<Key>& cofaces,
-                                Partial_block& out)
-{
-  coboundary(complex, e, cofaces);
-  working.clear();
-  working.add(cofaces.data(), cofaces.data() + cofaces.size());
-  Key threshold = no_key;
-  const auto no_tails = [](Tail) {};
-  for (Key pivot = working.pop_pivot(no_tails); pivot != no_key;
-       pivot = working.pop_pivot(no_tails)) {
-    const Triangle_key t = decode(pivot);
-    if (apparent_apex[t.max_edge] != t.apex) {
-      out.heads.push_back(pivot);
-      threshold = working.take_head(head_length - 1, out.heads);
-      break;
-    }
-    out.terms.push_back(t.max_edge);
-    coboundary(complex, t.max_edge, cofaces);
-    working.add_owner(cofaces, pivot);
+  void clear()
+  {
+    heads.clear();
+    heads_end.clear();
+    thresholds.clear();
+    terms.clear();
+    terms_end.clear();
   }
-  out.heads_end.push_back(out.heads.size());
-  out.thresholds.push_back(threshold);
-  out.terms_end.push_back(out.terms.size());
-}
+};
 
 void reduce_optimised(const Rips_complex_2& complex, const std::vector<char>& positive,
                       Execution execution, Persistence& result)
@@ -462,126 +583,84 @@ void reduce_optimised(const Rips_complex_2& complex, const std::vector<char>& po
     if (positive[e] && apparent_apex[e] == no_apex)
       columns.push_back(static_cast<Edge_id>(e));
 
-  // Phase 1, parallel: every column reduced by the apparent columns. Most columns end at a
-  // pivot nobody else claims, and phase 2 only has to look that up.
-  constexpr std::size_t block_size = 1024;
-  std::vector<Partial_block> blocks((columns.size() + block_size - 1) / block_size);
-  internal::parallel_for(blocks.size(), execution, [&](std::size_t b) {
-    Working_column working;
-    std::vector<Key> cofaces;
-    for (std::size_t i = b * block_size; i < std::min(columns.size(), (b + 1) * block_size); ++i)
-      reduce_by_apparent_columns(complex, apparent_apex, columns[i], working, cofaces, blocks[b]);
-  });
-
-  // Phase 2, sequential in column order: the standard reduction. A reduced column R is stored
-  // as its first head_length entries and its terms, the edges whose coboundaries sum to R
-  // (Ripser's reduction matrix). Adding it reads the head; the rest is regenerated from the
-  // terms only if the reduction gets that far, which is rare. Storing R entirely took 250 MB
-  // on a 1M-point plane; regenerating it on every addition, three times the time.
+  // The standard reduction, in batches of consecutive columns. First every column of a batch
+  // is reduced in parallel against the apparent columns and the earlier batches' columns,
+  // which are final: these are the additions the sequential reduction would make, in the same
+  // order, up to the first pivot owned by nobody yet. Then, in column order, that pivot is
+  // taken if no earlier column of the batch took it meanwhile, else the column is resumed
+  // against all stored columns. Batch size: big enough to keep the cores busy, small enough that
+  // columns of one batch rarely meet (8192 on a 1M-point plane: 6000 resumed columns out of
+  // 860000).
+  constexpr std::size_t block_size = 256;
+  const std::size_t batch_size = std::clamp<std::size_t>(columns.size() / 64, block_size, 8192);
   Pivot_table pivots(columns.size());
-  std::vector<Key> heads, thresholds;
-  std::vector<std::size_t> heads_end;
-  std::vector<Edge_id> terms;
-  std::vector<std::size_t> terms_end;
+  Stored_columns stored;
   std::vector<Persistence_pair> reduced_pairs; // youngest edge first
-  const auto head_of = [&](std::size_t c) {
-    return std::make_pair(heads.data() + (c == 0 ? 0 : heads_end[c - 1]),
-                          heads.data() + heads_end[c]);
+  const auto store = [&](Edge_id e, const Key* head_first, const Key* head_last, Key threshold,
+                         const Edge_id* terms_first, const Edge_id* terms_last) {
+    stored.push_back(head_first, head_last, threshold, terms_first, terms_last);
+    reduced_pairs.push_back(Persistence_pair{e, decode(*head_first)});
   };
-  const auto terms_of = [&](std::size_t c) {
-    return std::make_pair(terms.data() + (c == 0 ? 0 : terms_end[c - 1]),
-                          terms.data() + terms_end[c]);
-  };
-
-  std::vector<Key> cofaces, head;
-  std::vector<Edge_id> v_working;     // the terms of the working column, with repetitions
-  std::vector<Edge_id> current_terms; // the terms of phase 1's column
-  Working_column working;
-  constexpr std::uint32_t current_column = std::numeric_limits<std::uint32_t>::max();
-  // Adds the entries beyond `threshold` of the coboundaries of edges[first, last).
-  const auto add_coboundaries = [&](const Edge_id* first, const Edge_id* last, Key threshold) {
-    for (const Edge_id* e = first; e != last; ++e) {
-      // The rows are cache misses: request them all before the merges need them.
-      const Rips_edge& edge = complex.edges()[*e];
-      prefetch(complex.neighbors(edge.u).begin());
-      prefetch(complex.incident_edges(edge.u).begin());
-      prefetch(complex.neighbors(edge.v).begin());
-      prefetch(complex.incident_edges(edge.v).begin());
-    }
-    for (const Edge_id* e = first; e != last; ++e) {
-      coboundary(complex, *e, cofaces);
-      const Key* first_key = cofaces.data();
-      const Key* last_key = first_key + cofaces.size();
-      working.add(std::upper_bound(first_key, last_key, threshold), last_key);
-    }
-  };
-  const auto expand = [&](Tail tail) {
-    if (tail.source == current_column) {
-      add_coboundaries(current_terms.data(), current_terms.data() + current_terms.size(),
-                       tail.threshold);
-    } else {
-      const auto [first, last] = terms_of(tail.source);
-      add_coboundaries(first, last, tail.threshold);
-    }
-  };
-  const auto store = [&](Edge_id e, const Key* head_first, const Key* head_last, Key threshold) {
-    const Key pivot = *head_first;
-    pivots.insert(pivot, static_cast<std::uint32_t>(heads_end.size()));
-    heads.insert(heads.end(), head_first, head_last);
-    heads_end.push_back(heads.size());
-    thresholds.push_back(threshold);
-    cancel_pairs(v_working);
-    terms.push_back(e);
-    terms.insert(terms.end(), v_working.begin(), v_working.end());
-    terms_end.push_back(terms.size());
-    reduced_pairs.push_back(Persistence_pair{e, decode(pivot)});
-  };
-
-  for (std::size_t i = 0; i < columns.size(); ++i) {
-    const Edge_id e = columns[i];
-    const std::size_t k = i % block_size;
-    if (k == 0 && i > 0)
-      blocks[i / block_size - 1] = Partial_block(); // copied into the stores: release it
-    const Partial_block& block = blocks[i / block_size];
-    const Key* head_first = block.heads.data() + (k == 0 ? 0 : block.heads_end[k - 1]);
-    const Key* head_last = block.heads.data() + block.heads_end[k];
-    if (head_first == head_last)
-      continue; // zero column: e is essential
-    const Edge_id* terms_first = block.terms.data() + (k == 0 ? 0 : block.terms_end[k - 1]);
-    const Edge_id* terms_last = block.terms.data() + block.terms_end[k];
-    v_working.assign(terms_first, terms_last);
-    if (pivots.find(*head_first) == Pivot_table::none) {
-      store(e, head_first, head_last, block.thresholds[k]);
-      continue;
-    }
-    // Phase 1's column, then every owner of its pivot in turn.
-    current_terms.assign(1, e);
-    current_terms.insert(current_terms.end(), terms_first, terms_last);
-    working.clear();
-    working.add(head_first, head_last, Tail{block.thresholds[k], current_column});
-    for (Key pivot = working.pop_pivot(expand); pivot != no_key;
-         pivot = working.pop_pivot(expand)) {
-      const Triangle_key t = decode(pivot);
-      if (apparent_apex[t.max_edge] == t.apex) {
-        v_working.push_back(t.max_edge);
-        coboundary(complex, t.max_edge, cofaces);
-        working.add_owner(cofaces, pivot);
+  std::vector<Reduced_block> blocks((batch_size + block_size - 1) / block_size);
+  std::vector<Column_reducer> reducers(blocks.size(),
+                                       Column_reducer(complex, apparent_apex, pivots, stored));
+  Column_reducer& resumer = reducers.front();
+  for (std::size_t batch = 0; batch < columns.size(); batch += batch_size) {
+    const std::size_t batch_end = std::min(columns.size(), batch + batch_size);
+    internal::parallel_for(
+        (batch_end - batch + block_size - 1) / block_size, execution, [&](std::size_t b) {
+          Reduced_block& out = blocks[b];
+          Column_reducer& reducer = reducers[b];
+          out.clear();
+          const std::size_t first = batch + b * block_size;
+          for (std::size_t i = first; i < std::min(batch_end, first + block_size); ++i) {
+            reducer.start(columns[i]);
+            if (reducer.reduce()) {
+              out.heads.insert(out.heads.end(), reducer.head().begin(), reducer.head().end());
+              out.thresholds.push_back(reducer.threshold());
+              const std::vector<Edge_id>& terms = reducer.terms();
+              out.terms.insert(out.terms.end(), terms.begin(), terms.end());
+            } else {
+              out.thresholds.push_back(no_key);
+            }
+            out.heads_end.push_back(out.heads.size());
+            out.terms_end.push_back(out.terms.size());
+          }
+        });
+    const auto head_of = [&](std::size_t i) {
+      const Reduced_block& block = blocks[(i - batch) / block_size];
+      const std::size_t k = (i - batch) % block_size;
+      return std::make_pair(block.heads.data() + (k == 0 ? 0 : block.heads_end[k - 1]),
+                            block.heads.data() + block.heads_end[k]);
+    };
+    for (std::size_t i = batch; i < batch_end; ++i) {
+      // Each column's first look-up is a cache miss: ask ahead for a later column's slot.
+      constexpr std::size_t lookahead = 16;
+      if (i + lookahead < batch_end) {
+        const auto [first, last] = head_of(i + lookahead);
+        if (first != last)
+          pivots.prefetch_slot(*first);
+      }
+      const Reduced_block& block = blocks[(i - batch) / block_size];
+      const std::size_t k = (i - batch) % block_size;
+      const auto [head_first, head_last] = head_of(i);
+      if (head_first == head_last)
+        continue; // a zero column: its edge is essential
+      const Edge_id* terms_first = block.terms.data() + (k == 0 ? 0 : block.terms_end[k - 1]);
+      const Edge_id* terms_last = block.terms.data() + block.terms_end[k];
+      if (pivots.insert_if_absent(*head_first, static_cast<std::uint32_t>(stored.size()))) {
+        store(columns[i], head_first, head_last, block.thresholds[k], terms_first, terms_last);
         continue;
       }
-      const std::uint32_t owner = pivots.find(pivot);
-      if (owner == Pivot_table::none) {
-        head.assign(1, pivot);
-        const Key threshold = working.take_head(head_length - 1, head);
-        store(e, head.data(), head.data() + head.size(), threshold);
-        break;
+      resumer.resume(terms_first, terms_last, *head_first);
+      if (resumer.reduce()) {
+        const std::vector<Edge_id>& terms = resumer.terms();
+        const std::vector<Key>& head = resumer.head();
+        pivots.insert_if_absent(head.front(), static_cast<std::uint32_t>(stored.size()));
+        store(columns[i], head.data(), head.data() + head.size(), resumer.threshold(), terms.data(),
+              terms.data() + terms.size());
       }
-      const auto [owner_first, owner_last] = terms_of(owner);
-      v_working.insert(v_working.end(), owner_first, owner_last);
-      const auto [owner_head_first, owner_head_last] = head_of(owner);
-      working.add(owner_head_first, owner_head_last, Tail{thresholds[owner], owner});
-      working.add(&pivot, &pivot + 1); // cancels the owner's copy of the pivot
     }
-    // A column reduced to zero: e is essential.
   }
 
   // Apparent and reduced pairs, merged by edge.
