@@ -34,6 +34,9 @@ if(HOLES3D_SANITIZE)
   target_compile_options(holes3d_warnings INTERFACE -fsanitize=address,undefined
                                                     -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(holes3d_warnings INTERFACE -fsanitize=address,undefined)
+  # GCC 12's flow analysis gives false maybe-uninitialized reports on ASan-instrumented
+  # standard-library code (std::function inside std::regex, used by Catch2).
+  target_compile_options(holes3d_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 # The compiled core: ids and doubles in, ids and doubles out; CGAL stays inside the sources.

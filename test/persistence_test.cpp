@@ -30,7 +30,7 @@ Rips_complex_2 rips_at_default_scale(const Point_coordinates& points,
   return build_rips_complex_2(points, neighborhood.graph, neighborhood.scale.epsilon, execution);
 }
 
-void require_same(const Persistence& a, const Persistence& b)
+void check_same(const Persistence& a, const Persistence& b)
 {
   CHECK(a.betti_0 == b.betti_0);
   CHECK(a.betti_1 == b.betti_1);
@@ -276,7 +276,7 @@ TEST_CASE("compute_persistence: plain and optimised reductions agree", "[core][p
     const Rips_complex_2 complex = rips_at_default_scale(fixture.points);
     const Persistence plain = compute_persistence(complex, Reduction::plain);
     const Persistence optimised = compute_persistence(complex, Reduction::optimised);
-    require_same(plain, optimised);
+    check_same(plain, optimised);
     check_invariants(complex, plain);
   }
 }
@@ -306,9 +306,9 @@ TEST_CASE("compute_persistence: sequential and parallel give identical results",
   const Rips_complex_2 sequential_complex = rips_at_default_scale(points);
   const Rips_complex_2 parallel_complex = rips_at_default_scale(points, Execution::parallel);
   const Persistence sequential = compute_persistence(sequential_complex);
-  require_same(sequential,
-               compute_persistence(sequential_complex, Reduction::optimised, Execution::parallel));
-  require_same(sequential,
-               compute_persistence(parallel_complex, Reduction::optimised, Execution::parallel));
+  check_same(sequential,
+             compute_persistence(sequential_complex, Reduction::optimised, Execution::parallel));
+  check_same(sequential,
+             compute_persistence(parallel_complex, Reduction::optimised, Execution::parallel));
   CHECK(sequential.betti_1 == 3);
 }
