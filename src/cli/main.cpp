@@ -44,11 +44,12 @@ void add_common_options(CLI::App& command, Raw_options& raw)
       ->required()
       ->type_name("FILE");
   command
-      .add_option("-r,--radius", raw.radius,
-                  "Rips radius epsilon, in the cloud's units (default: 2.5 x the average "
-                  "spacing, the mean distance to the 6 nearest neighbours). Refused when the graph "
-                  "would not fit in half the memory or would not be local (over 1000 points per "
-                  "neighbourhood)")
+      .add_option(
+          "-r,--radius", raw.radius,
+          "Rips radius epsilon, in the cloud's units (default: 2.5 x the average "
+          "spacing, CGAL's compute_average_spacing over 6 neighbours). Refused when the graph "
+          "would not fit in half the memory or would not be local (over 1000 points per "
+          "neighbourhood)")
       ->type_name("R");
   command
       .add_option("-k,--k", raw.k,

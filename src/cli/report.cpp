@@ -24,7 +24,7 @@ std::string summary_text(const Run_report& report)
   text << "holes3d " << (report.cycles ? "cycles" : "betti") << ": " << report.cloud << "\n"
        << "  points            " << report.points << "\n"
        << "  spacing           " << format("%.6g", report.spacing)
-       << " (mean distance to the 6 nearest neighbours)\n"
+       << " (CGAL average spacing over 6 neighbours)\n"
        << "  radius            " << format("%.6g", report.radius)
        << (report.default_radius ? " (" + format("%g", report.radius_factor) + " x spacing)"
                                  : std::string(" (--radius)"))

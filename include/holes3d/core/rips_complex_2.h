@@ -152,12 +152,12 @@ void Rips_complex_2::for_each_coface(Edge_id e, Function f) const
     } else if (*b < *a) {
       ++b, ++b_edge;
     } else {
+      // The apex is the vertex off the longest edge: w if it is e, else the endpoint of e
+      // that the longest edge {u, w} or {v, w} misses.
+      const Edge_id longest = std::max(e, std::max(*a_edge, *b_edge));
+      const Point_id apex = longest == e ? *a : longest == *a_edge ? edge.v : edge.u;
       std::array<Edge_id, 3> ids = {e, *a_edge, *b_edge};
       std::sort(ids.begin(), ids.end(), [](Edge_id x, Edge_id y) { return x > y; });
-      const Rips_edge& longest = edges_[ids[0]];
-      const Point_id w = *a;
-      const auto off_longest = [&](Point_id x) { return x != longest.u && x != longest.v; };
-      const Point_id apex = off_longest(w) ? w : off_longest(edge.u) ? edge.u : edge.v;
       f(Rips_triangle{Triangle_key{ids[0], apex}, ids});
       ++a, ++a_edge, ++b, ++b_edge;
     }
