@@ -312,3 +312,34 @@ TEST_CASE("compute_persistence: sequential and parallel give identical results",
              compute_persistence(parallel_complex, Reduction::optimised, Execution::parallel));
   CHECK(sequential.betti_1 == 3);
 }
+
+TEST_CASE("reduce_positive_edge_sets: the thesis' worked example (Figs 3-3, 3-4)",
+          "[core][persistence]")
+{
+  // Thesis filtration: vertices a..e are simplices 0-4, edges 5-12, triangles 13-15, with
+  // be = 7, ce = 11, bc = 12 and the lambdas {be, ce, bc}, {ac, ce}, {ac, bc}. One filtration
+  // consistent with the text: 5 ab, 6 ae, 7 be, 8 cd, 9 ad, 10 ac, 11 ce, 12 bc (ab, ae, cd, ad
+  // negative), triangles 13 bce, 14 ace, 15 abc. Our edge ids are the thesis' minus 5.
+  // (Not a Rips complex: ab, ae, be are edges but abe is not a triangle, so it is built here
+  // as an abstract filtration.)
+  enum : Edge_id { ab, ae, be, cd, ad, ac, ce, bc };
+  std::vector<bool> positive(8, false);
+  for (Edge_id e : {be, ac, ce, bc})
+    positive[e] = true;
+  const std::vector<std::array<Edge_id, 3>> triangles = {{bc, ce, be}, {ce, ac, ae}, {bc, ac, ab}};
+  const Positive_edge_reduction reduction = reduce_positive_edge_sets(triangles, positive);
+
+  // j = 13: lambda = {be, ce, bc}, i = 12 is free: stored at T[12].
+  CHECK(reduction.killed_edge[0] == Edge_id(bc));
+  CHECK(reduction.stored[bc] == std::vector<Edge_id>{be, ce, bc});
+  // j = 14: lambda = {ac, ce}, stored at T[11].
+  CHECK(reduction.killed_edge[1] == Edge_id(ce));
+  CHECK(reduction.stored[ce] == std::vector<Edge_id>{ac, ce});
+  // j = 15: {ac, bc} + T[12] = {be, ac, ce}; + T[11] = {be}; stored at T[7].
+  CHECK(reduction.killed_edge[2] == Edge_id(be));
+  CHECK(reduction.stored[be] == std::vector<Edge_id>{be});
+  // ac stays unpaired: the one essential 1-cycle, beta1 = 4 positive edges - 3 negative triangles.
+  CHECK(reduction.stored[ac].empty());
+
+  CHECK_THROWS_AS(reduce_positive_edge_sets({{0, 1, 9}}, positive), std::invalid_argument);
+}

@@ -94,32 +94,59 @@ void reduce_plain(const Rips_complex_2& complex, const std::vector<char>& positi
                   Persistence& result)
 {
   const std::vector<Rips_triangle> triangles = complex.triangles_in_filtration_order();
-  // stored[i]: the cycle lambda^i kept at T[i]; empty while edge i is unpaired.
-  std::vector<std::vector<Edge_id>> stored(complex.number_of_edges());
-  std::vector<Edge_id> lambda, sum;
-  for (const Rips_triangle& t : triangles) {
-    lambda.clear();
-    for (Edge_id e : t.edges)
-      if (positive[e])
-        lambda.push_back(e);
-    std::sort(lambda.begin(), lambda.end());
-    while (!lambda.empty()) {
-      const Edge_id i = lambda.back();
-      if (stored[i].empty()) {
-        stored[i] = lambda;
-        result.pairs.push_back(Persistence_pair{i, t.key});
-        break;
-      }
-      sum.clear();
-      std::set_symmetric_difference(lambda.begin(), lambda.end(), stored[i].begin(),
-                                    stored[i].end(), std::back_inserter(sum));
-      lambda.swap(sum);
-    }
-  }
+  std::vector<std::array<Edge_id, 3>> edges_of;
+  edges_of.reserve(triangles.size());
+  for (const Rips_triangle& t : triangles)
+    edges_of.push_back(t.edges);
+  const Positive_edge_reduction reduction =
+      reduce_positive_edge_sets(edges_of, std::vector<bool>(positive.begin(), positive.end()));
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    if (reduction.killed_edge[t])
+      result.pairs.push_back(Persistence_pair{*reduction.killed_edge[t], triangles[t].key});
   std::sort(result.pairs.begin(), result.pairs.end(),
             [](const Persistence_pair& a, const Persistence_pair& b) { return a.edge < b.edge; });
   result.number_of_triangles = triangles.size();
 }
+
+} // namespace
+
+Positive_edge_reduction
+reduce_positive_edge_sets(const std::vector<std::array<Edge_id, 3>>& triangles,
+                          const std::vector<bool>& positive)
+{
+  Positive_edge_reduction result;
+  result.killed_edge.resize(triangles.size());
+  // stored[i]: the cycle lambda^i kept at T[i]; empty while edge i is unpaired.
+  result.stored.resize(positive.size());
+  std::vector<Edge_id> lambda, sum;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    lambda.clear();
+    for (Edge_id e : triangles[t]) {
+      if (e >= positive.size())
+        throw std::invalid_argument("reduce_positive_edge_sets: triangle " + std::to_string(t) +
+                                    " names edge " + std::to_string(e) + " of " +
+                                    std::to_string(positive.size()));
+      if (positive[e])
+        lambda.push_back(e);
+    }
+    std::sort(lambda.begin(), lambda.end());
+    while (!lambda.empty()) {
+      const Edge_id i = lambda.back();
+      if (result.stored[i].empty()) {
+        result.stored[i] = lambda;
+        result.killed_edge[t] = i;
+        break;
+      }
+      sum.clear();
+      std::set_symmetric_difference(lambda.begin(), lambda.end(), result.stored[i].begin(),
+                                    result.stored[i].end(), std::back_inserter(sum));
+      lambda.swap(sum);
+    }
+  }
+  return result;
+}
+
+namespace {
 
 // ------------------------------------------------------------------ optimised (cohomology)
 

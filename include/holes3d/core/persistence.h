@@ -6,7 +6,9 @@
 #include <holes3d/core/rips_complex_2.h>
 #include <holes3d/core/types.h>
 
+#include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace holes3d {
@@ -48,6 +50,21 @@ struct Persistence
   std::size_t positive_triangles = 0;
   std::size_t number_of_triangles = 0;
 };
+
+/// The thesis' reduction (section 3.3) on an abstract filtration, the engine of
+/// Reduction::plain: `triangles` in filtration order, each by its three edge ids (edge ids are
+/// filtration positions); `positive[e]` is true for positive edges.
+struct Positive_edge_reduction
+{
+  /// Per triangle: the edge it kills (the youngest edge of its reduced lambda), or nothing for a
+  /// positive triangle.
+  std::vector<std::optional<Edge_id>> killed_edge;
+  /// T: per edge, the reduced lambda stored there (sorted), empty if the edge is not killed.
+  std::vector<std::vector<Edge_id>> stored;
+};
+Positive_edge_reduction
+reduce_positive_edge_sets(const std::vector<std::array<Edge_id, 3>>& triangles,
+                          const std::vector<bool>& positive);
 
 Persistence compute_persistence(const Rips_complex_2& complex,
                                 Reduction reduction = Reduction::optimised,
