@@ -12,9 +12,6 @@ if(NOT GUDHI_INCLUDE_DIR)
   message(FATAL_ERROR "GUDHI headers not found (apt-get install libgudhi-dev): the tests need the oracle")
 endif()
 target_include_directories(holes3d_tests SYSTEM PRIVATE ${GUDHI_INCLUDE_DIR})
-target_compile_definitions(holes3d_tests PRIVATE
-  HOLES3D_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
-  HOLES3D_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(holes3d_tests)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
