@@ -182,11 +182,14 @@ TEST_CASE("build_rips_complex_2: edges and triangles equal brute force", "[core]
   // The coboundary of an edge: every triangle containing it, keyed like the filtration.
   std::size_t cofaces = 0;
   for (Edge_id e = 0; e < complex.number_of_edges(); ++e)
-    complex.for_each_coface(e, [&](const Rips_triangle& tri) {
+    complex.for_each_coface(e, [&](const Triangle_key& key) {
       ++cofaces;
+      const Rips_triangle tri = complex.triangle(key);
       CHECK(std::find(tri.edges.begin(), tri.edges.end(), e) != tri.edges.end());
-      const Rips_triangle again = complex.triangle(tri.key);
-      CHECK(again.edges == tri.edges);
+      CHECK(tri.edges[0] == key.max_edge);
+      const Rips_edge& longest = complex.edges()[key.max_edge];
+      CHECK(key.apex != longest.u);
+      CHECK(key.apex != longest.v);
     });
   CHECK(cofaces == 3 * triangles);
 }

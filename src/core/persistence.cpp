@@ -227,39 +227,11 @@ private:
   unsigned shift_ = 60;
 };
 
-/// Calls f(w, uw, vw) for each common neighbour w of u and v in the complex, with the ids of the
-/// edges uw and vw, in increasing w order (a merge of the two sorted rows).
-template <class Function>
-void for_each_common_neighbor(const Rips_complex_2& complex, Point_id u, Point_id v, Function f)
-{
-  const Id_range<Point_id> a = complex.neighbors(u), b = complex.neighbors(v);
-  const Id_range<Edge_id> a_edge = complex.incident_edges(u), b_edge = complex.incident_edges(v);
-  std::size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    const Point_id x = a[i], y = b[j];
-    if (x == y)
-      f(x, a_edge[i], b_edge[j]);
-    // Branch-free advance: the order of x and y is unpredictable.
-    i += (x <= y);
-    j += (y <= x);
-  }
-}
-
-/// The coboundary of edge e, sorted. Like Rips_complex_2::for_each_coface, but the
-/// apex follows from which of the three edges is the longest, without reading the edge array:
-/// that random access dominated the reduction.
+/// The coboundary of edge e, sorted.
 void coboundary(const Rips_complex_2& complex, Edge_id e, std::vector<Key>& out)
 {
   out.clear();
-  const Rips_edge& edge = complex.edges()[e];
-  for_each_common_neighbor(complex, edge.u, edge.v, [&](Point_id w, Edge_id uw, Edge_id vw) {
-    if (e > uw && e > vw)
-      out.push_back(encode(Triangle_key{e, w}));
-    else if (uw > vw)
-      out.push_back(encode(Triangle_key{uw, edge.v}));
-    else
-      out.push_back(encode(Triangle_key{vw, edge.u}));
-  });
+  complex.for_each_coface(e, [&](const Triangle_key& t) { out.push_back(encode(t)); });
   std::sort(out.begin(), out.end());
 }
 

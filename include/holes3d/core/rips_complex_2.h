@@ -73,11 +73,15 @@ public:
   /// The edge {u, v} if it is in the complex.
   std::optional<Edge_id> find_edge(Point_id u, Point_id v) const;
 
+  /// Calls f(w, uw, vw) for each common neighbour w of u and v, in increasing w order, with
+  /// the ids of the edges {u, w} and {v, w}.
+  template <class Function>
+  void for_each_common_neighbor(Point_id u, Point_id v, Function f) const;
   /// Calls f(apex) for each triangle whose longest edge is e, in increasing apex order.
   template <class Function>
   void for_each_triangle_with_max_edge(Edge_id e, Function f) const;
-  /// Calls f(Rips_triangle) for each triangle that contains edge e (its coboundary), in no
-  /// particular order.
+  /// Calls f(Triangle_key) for each triangle that contains edge e (its coboundary), in
+  /// increasing order of the vertex opposite e.
   template <class Function>
   void for_each_coface(Edge_id e, Function f) const;
 
@@ -112,56 +116,49 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
 // ---------------------------------------------------------------- inline definitions
 
 template <class Function>
+void Rips_complex_2::for_each_common_neighbor(Point_id u, Point_id v, Function f) const
+{
+  const Point_id* a = adjacent_.data() + offsets_[u];
+  const Point_id* b = adjacent_.data() + offsets_[v];
+  const Edge_id* a_edge = incident_.data() + offsets_[u];
+  const Edge_id* b_edge = incident_.data() + offsets_[v];
+  const std::size_t a_size = offsets_[u + 1] - offsets_[u], b_size = offsets_[v + 1] - offsets_[v];
+  std::size_t i = 0, j = 0;
+  while (i < a_size && j < b_size) {
+    const Point_id x = a[i], y = b[j];
+    if (x == y)
+      f(x, a_edge[i], b_edge[j]);
+    // Branch-free advance: the order of x and y is unpredictable.
+    i += (x <= y);
+    j += (y <= x);
+  }
+}
+
+template <class Function>
 void Rips_complex_2::for_each_triangle_with_max_edge(Edge_id e, Function f) const
 {
-  const Rips_edge& edge = edges_[e];
-  // Merge the two sorted neighbour rows; a common neighbour w closes a triangle whose longest
-  // edge is e iff both other edges are older than e.
-  const Point_id* a = adjacent_.data() + offsets_[edge.u];
-  const Point_id* a_end = adjacent_.data() + offsets_[edge.u + 1];
-  const Edge_id* a_edge = incident_.data() + offsets_[edge.u];
-  const Point_id* b = adjacent_.data() + offsets_[edge.v];
-  const Point_id* b_end = adjacent_.data() + offsets_[edge.v + 1];
-  const Edge_id* b_edge = incident_.data() + offsets_[edge.v];
-  while (a != a_end && b != b_end) {
-    if (*a < *b) {
-      ++a, ++a_edge;
-    } else if (*b < *a) {
-      ++b, ++b_edge;
-    } else {
-      if (*a_edge < e && *b_edge < e)
-        f(*a);
-      ++a, ++a_edge, ++b, ++b_edge;
-    }
-  }
+  // A common neighbour w closes a triangle whose longest edge is e iff both other edges are
+  // older than e.
+  for_each_common_neighbor(edges_[e].u, edges_[e].v, [&](Point_id w, Edge_id uw, Edge_id vw) {
+    if (uw < e && vw < e)
+      f(w);
+  });
 }
 
 template <class Function>
 void Rips_complex_2::for_each_coface(Edge_id e, Function f) const
 {
   const Rips_edge& edge = edges_[e];
-  const Point_id* a = adjacent_.data() + offsets_[edge.u];
-  const Point_id* a_end = adjacent_.data() + offsets_[edge.u + 1];
-  const Edge_id* a_edge = incident_.data() + offsets_[edge.u];
-  const Point_id* b = adjacent_.data() + offsets_[edge.v];
-  const Point_id* b_end = adjacent_.data() + offsets_[edge.v + 1];
-  const Edge_id* b_edge = incident_.data() + offsets_[edge.v];
-  while (a != a_end && b != b_end) {
-    if (*a < *b) {
-      ++a, ++a_edge;
-    } else if (*b < *a) {
-      ++b, ++b_edge;
-    } else {
-      // The apex is the vertex off the longest edge: w if it is e, else the endpoint of e
-      // that the longest edge {u, w} or {v, w} misses.
-      const Edge_id longest = std::max(e, std::max(*a_edge, *b_edge));
-      const Point_id apex = longest == e ? *a : longest == *a_edge ? edge.v : edge.u;
-      std::array<Edge_id, 3> ids = {e, *a_edge, *b_edge};
-      std::sort(ids.begin(), ids.end(), [](Edge_id x, Edge_id y) { return x > y; });
-      f(Rips_triangle{Triangle_key{ids[0], apex}, ids});
-      ++a, ++a_edge, ++b, ++b_edge;
-    }
-  }
+  // The apex is the vertex off the longest edge: w if that is e, else the endpoint of e that
+  // the longest edge {u, w} or {v, w} misses. No edge needs to be read for it.
+  for_each_common_neighbor(edge.u, edge.v, [&](Point_id w, Edge_id uw, Edge_id vw) {
+    if (e > uw && e > vw)
+      f(Triangle_key{e, w});
+    else if (uw > vw)
+      f(Triangle_key{uw, edge.v});
+    else
+      f(Triangle_key{vw, edge.u});
+  });
 }
 
 } // namespace holes3d
