@@ -90,19 +90,10 @@ void split(std::string_view line, std::vector<std::string_view>& tokens)
   }
 }
 
-// A decimal floating-point number filling the whole token (from_chars also accepts nan and inf,
-// which the callers then reject by name).
-bool parse_double(std::string_view token, double& value)
-{
-  if (token.size() > 1 && token.front() == '+' && token[1] != '-' && token[1] != '+')
-    token.remove_prefix(1);
-  const char* last = token.data() + token.size();
-  const auto [end, error] = std::from_chars(token.data(), last, value);
-  return error == std::errc() && end == last;
-}
-
-template <class Integer>
-bool parse_integer(std::string_view token, Integer& value)
+// A number filling the whole token: a decimal floating-point number for double (from_chars
+// also accepts nan and inf, which the callers then reject by name), an integer otherwise.
+template <class Number>
+bool parse_number(std::string_view token, Number& value)
 {
   if (token.size() > 1 && token.front() == '+' && token[1] != '-' && token[1] != '+')
     token.remove_prefix(1);
@@ -114,7 +105,7 @@ bool parse_integer(std::string_view token, Integer& value)
 std::string number_problem(std::string_view token)
 {
   double value = 0;
-  if (!parse_double(token, value))
+  if (!parse_number(token, value))
     return quoted(token) + ", not a number";
   return std::isnan(value) ? std::string("NaN") : std::string("infinite");
 }
@@ -137,7 +128,7 @@ Coordinates parse_coordinates(const std::string& path, const char* kind, std::si
 {
   Coordinates p{};
   for (std::size_t c = 0; c < 3; ++c)
-    if (!parse_double(tokens[c], p[c]))
+    if (!parse_number(tokens[c], p[c]))
       throw Input_error(path, at_line(line) + ": coordinate " + axis_names[c] + " of " + kind +
                                   " " + std::to_string(index) + ": " + quoted(tokens[c]) +
                                   " is not a number");
@@ -150,7 +141,7 @@ void check_numbers(const std::string& path, const std::vector<std::string_view>&
 {
   double value = 0;
   for (std::size_t t = first; t < tokens.size(); ++t)
-    if (!parse_double(tokens[t], value))
+    if (!parse_number(tokens[t], value))
       throw Input_error(path, at_line(line) + ": value " + std::to_string(t + 1) + ": " +
                                   quoted(tokens[t]) + " is not a number");
 }
@@ -236,7 +227,7 @@ Point_coordinates read_xyz(const std::string& path, std::ifstream& in)
     if (tokens.empty() || tokens.front().front() == '#')
       continue;
     // CGAL's XYZ writer may put the point count alone on the first line.
-    if (first_content && tokens.size() == 1 && parse_integer(tokens.front(), declared_count)) {
+    if (first_content && tokens.size() == 1 && parse_number(tokens.front(), declared_count)) {
       has_declared_count = true;
       first_content = false;
       continue;
@@ -306,9 +297,9 @@ Point_coordinates read_off(const std::string& path, std::ifstream& in)
     counts = tokens;
   }
   std::uint64_t vertex_count = 0, face_count = 0, edge_count = 0;
-  if ((counts.size() != 3 && counts.size() != 2) || !parse_integer(counts[0], vertex_count) ||
-      !parse_integer(counts[1], face_count) ||
-      (counts.size() == 3 && !parse_integer(counts[2], edge_count)))
+  if ((counts.size() != 3 && counts.size() != 2) || !parse_number(counts[0], vertex_count) ||
+      !parse_number(counts[1], face_count) ||
+      (counts.size() == 3 && !parse_number(counts[2], edge_count)))
     throw Input_error(path, at_line(line_number) +
                                 ": expected the counts 'vertices faces edges' (non-negative "
                                 "integers)");
@@ -465,7 +456,7 @@ Ply_header read_ply_header(const std::string& path, std::ifstream& in)
       if (!has_format)
         throw error("'element' before the 'format' line");
       Ply_element element;
-      if (tokens.size() != 3 || !parse_integer(tokens[2], element.count))
+      if (tokens.size() != 3 || !parse_number(tokens[2], element.count))
         throw error("expected 'element <name> <count>' with a non-negative integer count");
       element.name = std::string(tokens[1]);
       element.line = header.lines;
@@ -631,7 +622,7 @@ void check_ply_ascii(const std::string& path, const Ply_header& header, std::ist
         std::uint64_t items = 1;
         if (property.is_list()) {
           std::int64_t count = 0;
-          if (t == tokens.size() || !parse_integer(tokens[t], count) || count < 0 ||
+          if (t == tokens.size() || !parse_number(tokens[t], count) || count < 0 ||
               count > ply_integer_range(property.count_type).second)
             throw Input_error(path, where + "list '" + property.name + "' needs a count (" +
                                         property.count_type + ")");
@@ -652,7 +643,7 @@ void check_ply_ascii(const std::string& path, const Ply_header& header, std::ist
           };
           if (is_ply_float(property.type)) {
             double number = 0;
-            if (!parse_double(token, number) || !std::isfinite(number))
+            if (!parse_number(token, number) || !std::isfinite(number))
               throw fail(number_problem(token));
             if (ply_type_size(property.type) == 4 &&
                 std::fabs(number) > std::numeric_limits<float>::max())
@@ -660,7 +651,7 @@ void check_ply_ascii(const std::string& path, const Ply_header& header, std::ist
           } else {
             std::int64_t number = 0;
             const auto [low, high] = ply_integer_range(property.type);
-            if (!parse_integer(token, number) || number < low || number > high)
+            if (!parse_number(token, number) || number < low || number > high)
               throw fail(quoted(token) + ", not an integer of type " + property.type);
           }
         }
