@@ -48,6 +48,10 @@ add_library(holes3d
   src/core/io.cpp
   src/core/normals.cpp
   src/core/boundary_criteria.cpp
+  src/core/boundary_graph.cpp
+  src/core/loop_extraction.cpp
+  src/core/loop_metrics.cpp
+  src/core/hole_detection.cpp
 )
 add_library(holes3d::holes3d ALIAS holes3d)
 target_include_directories(holes3d PUBLIC

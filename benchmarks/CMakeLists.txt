@@ -7,3 +7,7 @@ if(GUDHI_BENCHMARK_INCLUDE_DIR)
   target_include_directories(betti_benchmark SYSTEM PRIVATE ${GUDHI_BENCHMARK_INCLUDE_DIR})
   target_compile_definitions(betti_benchmark PRIVATE HOLES3D_BENCHMARK_WITH_GUDHI)
 endif()
+
+add_executable(detect_benchmark detect_benchmark.cpp)
+target_include_directories(detect_benchmark PRIVATE ${CMAKE_SOURCE_DIR}/test)
+target_link_libraries(detect_benchmark PRIVATE holes3d holes3d_warnings)

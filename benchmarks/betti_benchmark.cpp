@@ -11,6 +11,7 @@
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
 
+#include "benchmark_support.h"
 #include "support/clouds.h"
 
 #ifdef HOLES3D_BENCHMARK_WITH_GUDHI
@@ -32,37 +33,11 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start)
-{
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-void reset_peak_memory()
-{
-  std::ofstream("/proc/self/clear_refs") << "5";
-}
-
-double peak_memory_mb()
-{
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0)
-      return std::stod(line.substr(6)) / 1024.0;
-  return -1;
-}
-
-// A jittered unit grid with five round holes, about `n` points.
-holes3d::Point_coordinates plane(std::size_t n)
-{
-  const double side = std::sqrt(static_cast<double>(n) * 1.03);
-  std::vector<holes3d::test::Disc> holes;
-  for (int i = 0; i < 5; ++i)
-    holes.push_back({side * (0.15 + 0.17 * i), side * (0.25 + 0.12 * i), side * 0.03 + 3});
-  return holes3d::test::plane_with_holes(side, 1.0, holes, 42);
-}
+using holes3d::benchmark::Clock;
+using holes3d::benchmark::peak_memory_mb;
+using holes3d::benchmark::plane;
+using holes3d::benchmark::reset_peak_memory;
+using holes3d::benchmark::seconds_since;
 
 // Scans arrive in no particular order: a seeded Fisher-Yates shuffle.
 void shuffle(holes3d::Point_coordinates& points)

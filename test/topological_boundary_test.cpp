@@ -5,6 +5,7 @@
 #include <holes3d/core/topological_boundary.h>
 
 #include "support/clouds.h"
+#include "support/loop_geometry.h"
 
 #include <catch2/catch.hpp>
 
@@ -57,19 +58,7 @@ bool is_closed_chain(const Pipeline& pipeline, const std::vector<Point_id>& loop
   return std::set<Point_id>(loop.begin(), loop.end()).size() == loop.size();
 }
 
-/// Winding number of the xy-projection of a closed loop around (x, y).
-int winding_number(const Point_coordinates& points, const std::vector<Point_id>& loop, double x,
-                   double y)
-{
-  double angle = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const auto& a = points[loop[i]];
-    const auto& b = points[loop[(i + 1) % loop.size()]];
-    angle += std::atan2((a[0] - x) * (b[1] - y) - (a[1] - y) * (b[0] - x),
-                        (a[0] - x) * (b[0] - x) + (a[1] - y) * (b[1] - y));
-  }
-  return static_cast<int>(std::lround(angle / (2 * test::pi)));
-}
+using test::winding_number;
 
 bool same(const Topological_boundary& a, const Topological_boundary& b)
 {

@@ -14,9 +14,8 @@ std::string quoted(const std::string& text)
   return "'" + text + "'";
 }
 
-} // namespace
-
-double parse_positive_number(const std::string& option, const std::string& text)
+// Any finite double, optionally with a leading '+'.
+double parse_finite_number(const std::string& option, const std::string& text)
 {
   const char* first = text.data();
   const char* last = first + text.size();
@@ -30,8 +29,24 @@ double parse_positive_number(const std::string& option, const std::string& text)
     throw Usage_error(option + ": " + quoted(text) + " is not a number");
   if (!std::isfinite(value))
     throw Usage_error(option + ": must be a finite number, got " + quoted(text));
+  return value;
+}
+
+} // namespace
+
+double parse_positive_number(const std::string& option, const std::string& text)
+{
+  const double value = parse_finite_number(option, text);
   if (!(value > 0))
     throw Usage_error(option + ": must be positive, got " + quoted(text));
+  return value;
+}
+
+double parse_fraction(const std::string& option, const std::string& text)
+{
+  const double value = parse_finite_number(option, text);
+  if (!(value >= 0 && value <= 1))
+    throw Usage_error(option + ": must be between 0 and 1, got " + quoted(text));
   return value;
 }
 
@@ -50,6 +65,18 @@ std::size_t parse_positive_integer(const std::string& option, const std::string&
   if (value == 0)
     throw Usage_error(option + ": must be at least 1, got " + quoted(text));
   return static_cast<std::size_t>(value);
+}
+
+std::size_t parse_choice(const std::string& option, const std::string& text,
+                         const std::vector<std::string>& names)
+{
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == text)
+      return i;
+    list += (i == 0 ? "" : ", ") + names[i];
+  }
+  throw Usage_error(option + ": must be one of " + list + "; got " + quoted(text));
 }
 
 } // namespace holes3d::cli

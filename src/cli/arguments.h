@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace holes3d::cli {
 
@@ -24,6 +25,15 @@ double parse_positive_number(const std::string& option, const std::string& text)
 /// An integer >= 1 (no sign, no fraction, no exponent).
 /// \throws Usage_error naming `option`.
 std::size_t parse_positive_integer(const std::string& option, const std::string& text);
+
+/// A finite number in [0, 1].
+/// \throws Usage_error naming `option`.
+double parse_fraction(const std::string& option, const std::string& text);
+
+/// The position of `text` in `names` (exact match).
+/// \throws Usage_error naming `option` and listing the names.
+std::size_t parse_choice(const std::string& option, const std::string& text,
+                         const std::vector<std::string>& names);
 
 } // namespace holes3d::cli
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -56,6 +57,12 @@ Output_file::~Output_file()
 
 void Output_file::commit(const std::string& content)
 {
+  write(content);
+  publish();
+}
+
+void Output_file::write(const std::string& content)
+{
   const char* data = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -70,6 +77,12 @@ void Output_file::commit(const std::string& content)
   const int descriptor = std::exchange(descriptor_, -1);
   if (::close(descriptor) != 0)
     throw failure(path_, "write failed", errno);
+}
+
+void Output_file::publish()
+{
+  if (descriptor_ >= 0)
+    throw std::logic_error("Output_file::publish: " + path_ + " was not written");
   if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
     throw failure(path_, "cannot rename the temporary file over it", errno);
   temporary_.clear();

@@ -19,9 +19,15 @@ public:
   ~Output_file();
 
   const std::string& path() const { return path_; }
-  /// Writes `content` to the temporary and renames it to path().
-  /// \throws Usage_error on a write or rename failure (disk full, ...).
+  /// write(content), then publish().
   void commit(const std::string& content);
+  /// Writes `content` to the temporary and closes it (once).
+  /// \throws Usage_error on a write failure (disk full, ...).
+  void write(const std::string& content);
+  /// Renames the written temporary to path(): apart, so that several files can all be written
+  /// before any replaces an earlier result.
+  /// \throws Usage_error on a rename failure.
+  void publish();
 
 private:
   std::string path_;

@@ -127,33 +127,37 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
   const double epsilon = result.scale.epsilon;
 
   // Pass 2: N_eps(p) u N_k(p), the k nearest taken in (distance, id) order so that ties do not
-  // depend on the tree. When the ball holds k others it contains N_k; otherwise the ball is
-  // widened to the k-th nearest distance. Search radii are widened a little; membership is
-  // decided on our own squared distances.
+  // depend on the tree. One k-nearest search finds k + 1 others: when the k-th is strictly
+  // closer than the next one and farther than epsilon, they hold the whole ball and no tie
+  // crosses the k-th place, so nothing else is needed (the common case for k = 24). Otherwise a
+  // ball search over max(epsilon, k-th distance) gathers every candidate. Search radii are
+  // widened a little; membership is decided on our own squared distances.
   std::vector<std::vector<Point_id>> rows(n);
+  const double epsilon2 = epsilon * epsilon;
   internal::parallel_for(n, execution, [&](std::size_t j) {
     const Point_id i = order[j];
     std::vector<std::pair<double, Point_id>> by_distance;
-    const auto gather = [&](double radius) {
+    K_neighbor_search search(tree, cgal_points[j], static_cast<unsigned int>(k + 2), 0, true,
+                             distance);
+    for (const auto& neighbor : search)
+      if (order[neighbor.first] != i)
+        by_distance.emplace_back(squared_distance(points[i], points[order[neighbor.first]]),
+                                 order[neighbor.first]);
+    std::sort(by_distance.begin(), by_distance.end());
+    const bool complete = by_distance.size() > k && by_distance[k - 1].first > epsilon2 &&
+                          by_distance[k - 1].first < by_distance[k].first;
+    if (!complete) {
+      const double kth = by_distance.size() >= k ? std::sqrt(by_distance[k - 1].first) : 0;
       std::vector<Point_id> candidates;
       tree.search(std::back_inserter(candidates),
-                  Fuzzy_sphere(cgal_points[j], radius * (1 + 1e-9) + 1e-300, 0, Traits(point_map)));
+                  Fuzzy_sphere(cgal_points[j], std::max(epsilon, kth) * (1 + 1e-9) + 1e-300, 0,
+                               Traits(point_map)));
       by_distance.clear();
       for (Point_id slot : candidates)
         if (order[slot] != i)
           by_distance.emplace_back(squared_distance(points[i], points[order[slot]]), order[slot]);
-    };
-    gather(epsilon);
-    if (by_distance.size() < k) {
-      K_neighbor_search search(tree, cgal_points[j], static_cast<unsigned int>(k + 1), 0, true,
-                               distance);
-      double kth = 0;
-      for (const auto& neighbor : search)
-        kth = std::max(kth, std::sqrt(neighbor.second));
-      gather(kth);
+      std::sort(by_distance.begin(), by_distance.end());
     }
-    std::sort(by_distance.begin(), by_distance.end());
-    const double epsilon2 = epsilon * epsilon;
     std::vector<Point_id>& row = rows[i];
     for (std::size_t r = 0; r < by_distance.size(); ++r)
       if (r < k || by_distance[r].first <= epsilon2)

@@ -22,19 +22,19 @@
 // exactly when c is inside the polygon.
 #include <holes3d/core/topological_boundary.h>
 
+#include "disjoint_sets.h"
 #include "parallel_for.h"
+#include "plane_projection.h"
+#include "tree_path.h"
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/enumerable_thread_specific.h>
 #endif
 
 #include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Eigen_diagonalize_traits.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_data_structure_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <CGAL/linear_least_squares_fitting_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -53,35 +53,16 @@ namespace holes3d {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point_2 = Kernel::Point_2;
-using Point_3 = Kernel::Point_3;
-using Vector_3 = std::array<double, 3>;
+using internal::crosses_ray;
+using internal::distance;
+using internal::fit_plane;
+using internal::Kernel;
+using internal::Plane_frame;
+using internal::Point_2;
+using internal::Polygon_2;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-
-double dot(const Vector_3& a, const Vector_3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-Vector_3 cross(const Vector_3& a, const Vector_3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-double distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-Vector_3 normalized(const Vector_3& a)
-{
-  const double length = std::sqrt(dot(a, a));
-  return {a[0] / length, a[1] / length, a[2] / length};
-}
 
 /// The spanning forest rooted at the smallest id of each tree: the path between two vertices
 /// is found by climbing to their lowest common ancestor, in time linear in its length.
@@ -134,196 +115,13 @@ public:
   /// \pre same_tree(u, v).
   std::vector<Point_id> path(Point_id u, Point_id v) const
   {
-    std::vector<Point_id> from_u, from_v;
-    while (depth_[u] > depth_[v]) {
-      from_u.push_back(u);
-      u = parent_[u];
-    }
-    while (depth_[v] > depth_[u]) {
-      from_v.push_back(v);
-      v = parent_[v];
-    }
-    while (u != v) {
-      from_u.push_back(u);
-      u = parent_[u];
-      from_v.push_back(v);
-      v = parent_[v];
-    }
-    from_u.push_back(u);
-    from_u.insert(from_u.end(), from_v.rbegin(), from_v.rend());
-    return from_u;
+    return internal::tree_path(parent_, depth_, u, v);
   }
 
 private:
   std::vector<Point_id> parent_;
   std::vector<std::uint32_t> depth_;
   std::vector<Point_id> root_;
-};
-
-/// The least-squares plane of a point set with an orthonormal frame (e1, e2, normal).
-struct Plane_frame
-{
-  Vector_3 origin;
-  Vector_3 normal;
-  Vector_3 e1;
-  Vector_3 e2;
-
-  Point_2 project(const std::array<double, 3>& p) const
-  {
-    const Vector_3 d = {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
-    return Point_2(dot(d, e1), dot(d, e2));
-  }
-  std::array<double, 3> lift(const Point_2& q) const
-  {
-    return {origin[0] + q.x() * e1[0] + q.y() * e2[0], origin[1] + q.x() * e1[1] + q.y() * e2[1],
-            origin[2] + q.x() * e1[2] + q.y() * e2[2]};
-  }
-};
-
-Plane_frame fit_plane(const Point_coordinates& points, const std::vector<Point_id>& loop)
-{
-  std::vector<Point_3> loop_points;
-  loop_points.reserve(loop.size());
-  for (Point_id p : loop)
-    loop_points.emplace_back(points[p][0], points[p][1], points[p][2]);
-  Kernel::Plane_3 plane;
-  Point_3 centroid;
-  CGAL::linear_least_squares_fitting_3(loop_points.begin(), loop_points.end(), plane, centroid,
-                                       CGAL::Dimension_tag<0>(), Kernel(),
-                                       CGAL::Eigen_diagonalize_traits<double, 3>());
-  const Kernel::Vector_3 n = plane.orthogonal_vector();
-  Plane_frame frame;
-  frame.origin = {centroid.x(), centroid.y(), centroid.z()};
-  frame.normal = normalized({n.x(), n.y(), n.z()});
-  // A canonical sign and in-plane axes, so the frame is a function of the plane alone.
-  std::size_t largest = 0, smallest = 0;
-  for (std::size_t i = 1; i < 3; ++i) {
-    if (std::abs(frame.normal[i]) > std::abs(frame.normal[largest]))
-      largest = i;
-    if (std::abs(frame.normal[i]) < std::abs(frame.normal[smallest]))
-      smallest = i;
-  }
-  if (frame.normal[largest] < 0)
-    frame.normal = {-frame.normal[0], -frame.normal[1], -frame.normal[2]};
-  Vector_3 axis = {0, 0, 0};
-  axis[smallest] = 1;
-  frame.e1 = normalized(cross(frame.normal, axis));
-  frame.e2 = cross(frame.normal, frame.e1);
-  return frame;
-}
-
-/// Whether segment ab crosses the ray from c towards +x, by the half-open rule: exactly one
-/// endpoint strictly above c, and c strictly left of the segment directed upwards. Every closed
-/// chain not passing through c crosses an odd number of times iff it winds around c an odd
-/// number of times.
-bool crosses_ray(const Point_2& a, const Point_2& b, const Point_2& c)
-{
-  const bool a_above = a.y() > c.y();
-  if (a_above == (b.y() > c.y()))
-    return false;
-  return a_above ? CGAL::orientation(b, a, c) == CGAL::LEFT_TURN
-                 : CGAL::orientation(a, b, c) == CGAL::LEFT_TURN;
-}
-
-/// A closed polygon, possibly self-intersecting, with its edges bucketed into horizontal slabs
-/// so a query only tests the edges spanning its ordinate.
-class Polygon_2
-{
-public:
-  explicit Polygon_2(std::vector<Point_2> vertices) : vertices_(std::move(vertices))
-  {
-    const auto [x_min, x_max] =
-        std::minmax_element(vertices_.begin(), vertices_.end(),
-                            [](const Point_2& a, const Point_2& b) { return a.x() < b.x(); });
-    const auto [y_min, y_max] =
-        std::minmax_element(vertices_.begin(), vertices_.end(),
-                            [](const Point_2& a, const Point_2& b) { return a.y() < b.y(); });
-    x_min_ = x_min->x();
-    x_max_ = x_max->x();
-    y_min_ = y_min->y();
-    y_max_ = y_max->y();
-    const std::size_t m = vertices_.size();
-    slabs_ = m;
-    scale_ = y_max_ > y_min_ ? static_cast<double>(slabs_) / (y_max_ - y_min_) : 0;
-    offsets_.assign(slabs_ + 1, 0);
-    for (std::size_t pass = 0; pass < 2; ++pass) {
-      std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
-      for (std::size_t i = 0; i < m; ++i) {
-        const Point_2& a = vertices_[i];
-        const Point_2& b = vertices_[(i + 1) % m];
-        const std::size_t first = slab(std::min(a.y(), b.y()));
-        const std::size_t last = slab(std::max(a.y(), b.y()));
-        for (std::size_t s = first; s <= last; ++s) {
-          if (pass == 0)
-            ++offsets_[s + 1];
-          else
-            edges_[fill[s]++] = static_cast<std::uint32_t>(i);
-        }
-      }
-      if (pass == 0) {
-        for (std::size_t s = 0; s < slabs_; ++s)
-          offsets_[s + 1] += offsets_[s];
-        edges_.resize(offsets_[slabs_]);
-      }
-    }
-  }
-
-  bool in_box(const Point_2& p) const
-  {
-    return p.x() >= x_min_ && p.x() <= x_max_ && p.y() >= y_min_ && p.y() <= y_max_;
-  }
-
-  /// Even-odd rule: an odd number of edges crosses the ray from p towards +x.
-  bool has_odd_crossings(const Point_2& p) const
-  {
-    if (!in_box(p))
-      return false;
-    bool odd = false;
-    for_each_edge_near(
-        p.y(), [&](const Point_2& a, const Point_2& b) { odd = odd != crosses_ray(a, b, p); });
-    return odd;
-  }
-
-  /// The closed polygon: odd crossings, or on an edge.
-  bool contains(const Point_2& p) const
-  {
-    if (!in_box(p))
-      return false;
-    bool odd = false, on_edge = false;
-    for_each_edge_near(p.y(), [&](const Point_2& a, const Point_2& b) {
-      odd = odd != crosses_ray(a, b, p);
-      on_edge = on_edge || (std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
-                            std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y()) &&
-                            CGAL::orientation(a, b, p) == CGAL::COLLINEAR);
-    });
-    return odd || on_edge;
-  }
-
-private:
-  // Monotone in y, so an edge spanning y is registered in the slab of y.
-  std::size_t slab(double y) const
-  {
-    const double s = std::floor((y - y_min_) * scale_);
-    return s <= 0 ? 0 : std::min(slabs_ - 1, static_cast<std::size_t>(s));
-  }
-
-  template <class Function>
-  void for_each_edge_near(double y, Function f) const
-  {
-    const std::size_t s = slab(y);
-    const std::size_t m = vertices_.size();
-    for (std::size_t k = offsets_[s]; k < offsets_[s + 1]; ++k) {
-      const std::size_t i = edges_[k];
-      f(vertices_[i], vertices_[(i + 1) % m]);
-    }
-  }
-
-  std::vector<Point_2> vertices_;
-  double x_min_, x_max_, y_min_, y_max_;
-  std::size_t slabs_;
-  double scale_;
-  std::vector<std::size_t> offsets_;
-  std::vector<std::uint32_t> edges_;
 };
 
 /// A connected region inside the polygon farther than epsilon / 2 from every projected point of
@@ -337,32 +135,7 @@ struct Gap
   std::vector<Point_id> rim;
 };
 
-class Disjoint_sets
-{
-public:
-  explicit Disjoint_sets(std::size_t n) : parent_(n)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-      parent_[i] = i;
-  }
-  std::size_t find(std::size_t x)
-  {
-    while (parent_[x] != x)
-      x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  /// The smaller root survives, so the roots do not depend on the order of the unions.
-  void unite(std::size_t a, std::size_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-      parent_[std::max(a, b)] = std::min(a, b);
-  }
-
-private:
-  std::vector<std::size_t> parent_;
-};
+using internal::Disjoint_sets;
 
 /// The gaps of the projected region (B_initial and P_interior) inside the polygon, largest
 /// first. Local maxima of the distance to a finite point set are Voronoi vertices, i.e.
@@ -754,10 +527,87 @@ void make_simple(std::vector<std::uint32_t>& walk, const std::vector<Point_2>& p
   }
 }
 
-/// B_min around the centre of the matched gap. B_initial is a closed walk of the region graph
-/// crossing the ray an odd number of times (the centre is inside the polygon): it is the
-/// incumbent, replaced only by a strictly shorter cycle.
+/// The region graph: complex edges among the region's vertices, as CSR over local ids.
+/// \pre `local` maps every region vertex to its local id.
+Region_graph make_region_graph(const Point_coordinates& points, const Rips_complex_2& complex,
+                               const Region& region, const Point_2& centre,
+                               const Local_index& local)
+{
+  Region_graph graph;
+  graph.offsets.push_back(0);
+  for (std::uint32_t a = 0; a < region.ids.size(); ++a) {
+    const Point_id p = region.ids[a];
+    for (Point_id q : complex.neighbors(p)) {
+      const std::uint32_t b = local[q];
+      if (b == Local_index::unseen || b == Local_index::outside)
+        continue;
+      graph.targets.push_back(b);
+      // From the coordinates: neighbours have nearby ids, edge ids are scattered.
+      graph.lengths.push_back(distance(points[p], points[q]));
+      graph.crossing.push_back(crosses_ray(region.positions[a], region.positions[b], centre));
+    }
+    graph.offsets.push_back(graph.targets.size());
+  }
+  return graph;
+}
+
+/// The region graph with the shortcut edges {p, n} added (thesis Algorithm 3-1): p on B_min, n
+/// one of its max-angle vertices in the region. They may be longer than epsilon (N_k reaches
+/// beyond the ball), so `inner` shrinks to the distance from c of the closest one.
+Region_graph add_shortcuts(const Point_coordinates& points, const Region& region,
+                           const Region_graph& graph, const std::vector<std::uint32_t>& cycle,
+                           const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
+                           const Point_2& centre, const Local_index& local, double& inner)
+{
+  std::vector<std::vector<std::uint32_t>> extra(region.ids.size());
+  for (std::uint32_t a : cycle)
+    for (Point_id n : shortcut_vertices[region.ids[a]]) {
+      const std::uint32_t b = local[n];
+      if (n == region.ids[a] || b == Local_index::unseen || b == Local_index::outside)
+        continue;
+      const auto begin = graph.targets.begin() + static_cast<std::ptrdiff_t>(graph.offsets[a]);
+      const auto end = graph.targets.begin() + static_cast<std::ptrdiff_t>(graph.offsets[a + 1]);
+      if (std::find(begin, end, b) != end)
+        continue;
+      extra[a].push_back(b);
+      extra[b].push_back(a);
+      const Kernel::Segment_2 segment(region.positions[a], region.positions[b]);
+      inner = std::min(inner, std::sqrt(CGAL::squared_distance(segment, centre)));
+    }
+  Region_graph result;
+  result.offsets.push_back(0);
+  for (std::uint32_t a = 0; a < region.ids.size(); ++a) {
+    std::sort(extra[a].begin(), extra[a].end());
+    extra[a].erase(std::unique(extra[a].begin(), extra[a].end()), extra[a].end());
+    for (std::size_t k = graph.offsets[a]; k < graph.offsets[a + 1]; ++k) {
+      result.targets.push_back(graph.targets[k]);
+      result.lengths.push_back(graph.lengths[k]);
+      result.crossing.push_back(graph.crossing[k]);
+    }
+    for (std::uint32_t b : extra[a]) {
+      result.targets.push_back(b);
+      result.lengths.push_back(distance(points[region.ids[a]], points[region.ids[b]]));
+      result.crossing.push_back(crosses_ray(region.positions[a], region.positions[b], centre));
+    }
+    result.offsets.push_back(result.targets.size());
+  }
+  return result;
+}
+
+double cycle_length(const Point_coordinates& points, const std::vector<Point_id>& cycle)
+{
+  double length = 0;
+  for (std::size_t i = 0; i < cycle.size(); ++i)
+    length += distance(points[cycle[i]], points[cycle[(i + 1) % cycle.size()]]);
+  return length;
+}
+
+/// B_min around the centre of the matched gap, and its constriction when shortcut vertices are
+/// given. B_initial is a closed walk of the region graph crossing the ray an odd number of times
+/// (the centre is inside the polygon): it is the incumbent, replaced only by a strictly shorter
+/// cycle; B_min is in turn the incumbent of the constriction.
 void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
+                        const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
                         Cycle_analysis& analysis, const Gap& gap, Local_index& local)
 {
   Topological_boundary& result = analysis.boundary;
@@ -767,43 +617,44 @@ void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& c
   const Region& region = analysis.region;
   for (std::uint32_t a = 0; a < region.ids.size(); ++a)
     local.set(region.ids[a], a);
-  Region_graph graph;
-  graph.offsets.push_back(0);
-  for (std::uint32_t a = 0; a < region.ids.size(); ++a) {
-    const Point_id p = region.ids[a];
-    for (Point_id q : complex.neighbors(p)) {
-      const std::uint32_t b = local[q];
-      if (b == Local_index::unseen)
-        continue;
-      graph.targets.push_back(b);
-      // From the coordinates: neighbours have nearby ids, edge ids are scattered.
-      graph.lengths.push_back(distance(points[p], points[q]));
-      graph.crossing.push_back(crosses_ray(region.positions[a], region.positions[b], gap.centre));
-    }
-    graph.offsets.push_back(graph.targets.size());
-  }
-  local.clear();
+  const Region_graph graph = make_region_graph(points, complex, region, gap.centre, local);
   // Region vertices are at least gap.radius from c and projected edges at most epsilon long,
   // so no edge comes closer to c than this.
   const double epsilon = complex.epsilon();
-  const double inner = std::sqrt(std::max(0.0, gap.radius * gap.radius - epsilon * epsilon / 4));
+  double inner = std::sqrt(std::max(0.0, gap.radius * gap.radius - epsilon * epsilon / 4));
   std::vector<std::uint32_t> cycle =
       shortest_odd_cycle(graph, region.positions, gap.centre, inner, analysis.initial_length);
   if (cycle.empty()) {
     result.minimal = result.initial;
-    return;
+    for (std::uint32_t a = 0; a < result.initial.size(); ++a)
+      cycle.push_back(a);
+  } else {
+    make_simple(cycle, region.positions, gap.centre);
+    for (std::uint32_t r : cycle)
+      result.minimal.push_back(region.ids[r]);
   }
-  make_simple(cycle, region.positions, gap.centre);
-  for (std::uint32_t r : cycle)
-    result.minimal.push_back(region.ids[r]);
+  result.constricted = result.minimal;
+  if (!shortcut_vertices.empty()) {
+    const Region_graph enlarged =
+        add_shortcuts(points, region, graph, cycle, shortcut_vertices, gap.centre, local, inner);
+    std::vector<std::uint32_t> tighter = shortest_odd_cycle(
+        enlarged, region.positions, gap.centre, inner, cycle_length(points, result.minimal));
+    if (!tighter.empty()) {
+      make_simple(tighter, region.positions, gap.centre);
+      result.constricted.clear();
+      for (std::uint32_t r : tighter)
+        result.constricted.push_back(region.ids[r]);
+    }
+  }
+  local.clear();
 }
 
 } // namespace
 
-std::vector<Topological_boundary> extract_topological_boundaries(const Point_coordinates& points,
-                                                                 const Rips_complex_2& complex,
-                                                                 const Persistence& persistence,
-                                                                 Execution execution)
+std::vector<Topological_boundary>
+extract_topological_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
+                               const Persistence& persistence, Execution execution,
+                               const std::vector<std::array<Point_id, 2>>& shortcut_vertices)
 {
   if (points.size() != complex.number_of_vertices())
     throw std::invalid_argument("extract_topological_boundaries: the cloud has " +
@@ -816,6 +667,16 @@ std::vector<Topological_boundary> extract_topological_boundaries(const Point_coo
         throw std::invalid_argument("extract_topological_boundaries: persistence names edge " +
                                     std::to_string(e) + ", the complex has " +
                                     std::to_string(complex.number_of_edges()));
+  if (!shortcut_vertices.empty() && shortcut_vertices.size() != points.size())
+    throw std::invalid_argument(
+        "extract_topological_boundaries: " + std::to_string(shortcut_vertices.size()) +
+        " shortcut vertex pairs for " + std::to_string(points.size()) + " points");
+  for (const std::array<Point_id, 2>& pair : shortcut_vertices)
+    for (Point_id q : pair)
+      if (q >= points.size())
+        throw std::invalid_argument("extract_topological_boundaries: shortcut vertex " +
+                                    std::to_string(q) + " is not a point id (" +
+                                    std::to_string(points.size()) + " points)");
   const std::size_t k = persistence.essential_edges.size();
   if (k == 0)
     return {};
@@ -834,8 +695,8 @@ std::vector<Topological_boundary> extract_topological_boundaries(const Point_coo
   std::vector<Topological_boundary> boundaries(k);
   internal::parallel_for(k, execution, [&](std::size_t i) {
     if (matched[i] != none)
-      find_minimal_cycle(points, complex, analyses[i], analyses[i].gaps[matched[i]],
-                         scratch.local());
+      find_minimal_cycle(points, complex, shortcut_vertices, analyses[i],
+                         analyses[i].gaps[matched[i]], scratch.local());
     boundaries[i] = std::move(analyses[i].boundary);
     analyses[i] = Cycle_analysis();
   });

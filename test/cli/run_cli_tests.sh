@@ -261,8 +261,204 @@ else
   fail "cycles: failed run" "rc $rc, files: $(ls "$in/out")"
 fi
 
+# ---------------------------------------------------------------- detect
+detect_files="boundary.txt loops.txt points.ply report.json"
+
+# check_detect_dir DIR N JSON_LINE [MIN_LOOPS]: the four files are there, alone, and consistent
+# with each other, with N points, and with the JSON line; prints "ok" or the problems.
+check_detect_dir() {
+  python3 - "$@" <<'PY'
+import json, os, struct, sys
+out, n, line = sys.argv[1], int(sys.argv[2]), json.loads(sys.argv[3])
+min_loops = int(sys.argv[4]) if len(sys.argv) > 4 else 1
+problems = []
+names = sorted(os.listdir(out))
+if names != ["boundary.txt", "loops.txt", "points.ply", "report.json"]:
+    problems.append("files: %s" % names)
+    print("; ".join(problems))
+    sys.exit()
+boundary = [int(w) for w in open(os.path.join(out, "boundary.txt")).read().split()]
+if boundary != sorted(set(boundary)) or not all(0 <= p < n for p in boundary) or not boundary:
+    problems.append("boundary.txt: not sorted unique ids < n")
+loops = []
+for text in open(os.path.join(out, "loops.txt")).read().splitlines():
+    words = text.split()
+    if words[0] not in ("surface", "physical", "outer", "unknown"):
+        problems.append("loops.txt: type " + words[0])
+    ids = [int(w) for w in words[1:]]
+    if len(ids) < 3 or len(set(ids)) != len(ids) or not all(0 <= p < n for p in ids):
+        problems.append("loops.txt: bad ids " + text[:80])
+    if not set(ids) <= set(boundary):
+        problems.append("loops.txt: loop points missing from boundary.txt")
+    loops.append((words[0], ids))
+if len(loops) < min_loops:
+    problems.append("%d loops, expected at least %d" % (len(loops), min_loops))
+report = json.load(open(os.path.join(out, "report.json")))
+keys = ["cloud", "points", "spacing", "radius", "default_radius", "k", "threshold", "method",
+        "boundary", "criteria", "graph", "outer_occupancy", "min_hole_radius_factor", "threads",
+        "beta0", "beta1", "counts", "seconds", "holes"]
+problems += ["report.json: no " + k for k in keys if k not in report]
+if not problems:
+    if report["points"] != n or len(report["holes"]) != len(loops):
+        problems.append("report.json: points or holes do not match")
+    if report["counts"]["boundary_points"] != len(boundary):
+        problems.append("report.json: boundary_points")
+    for entry, (kind, ids) in zip(report["holes"], loops):
+        chosen = entry.get(entry["chosen"])
+        if entry["type"] != kind or chosen is None or chosen["vertices"] != ids:
+            problems.append("report.json: hole %d is not loops.txt's" % entry["index"])
+        for boundary_kind in ("minimal", "search", "constricted"):
+            if boundary_kind in entry and "closed" not in entry[boundary_kind]["metrics"]:
+                problems.append("report.json: no metrics")
+    for stage in ("read", "neighborhood", "total"):
+        if stage not in report["seconds"]:
+            problems.append("report.json: no seconds." + stage)
+data = open(os.path.join(out, "points.ply"), "rb").read()
+end = data.find(b"end_header\n") + len(b"end_header\n")
+header = data[:end].decode("ascii").splitlines()
+props = [l.split()[1:] for l in header if l.startswith("property")]
+expected = [["float", "x"], ["float", "y"], ["float", "z"], ["float", "probability"],
+            ["uchar", "boundary"], ["int", "loop"], ["uchar", "red"], ["uchar", "green"],
+            ["uchar", "blue"]]
+if "format binary_little_endian 1.0" not in header or "element vertex %d" % n not in header:
+    problems.append("points.ply: header " + repr(header[:5]))
+elif props != expected:
+    problems.append("points.ply: properties %s" % props)
+elif len(data) - end != 24 * n:
+    problems.append("points.ply: %d data bytes for %d points" % (len(data) - end, n))
+else:
+    flags, on_loop = [], {}
+    for p in range(n):
+        _, _, _, pi, flag, loop = struct.unpack_from("<4fBi", data, end + 24 * p)
+        flags.append(flag)
+        if not 0 <= pi <= 1 or loop < -1 or loop >= len(loops):
+            problems.append("points.ply: point %d: probability %g, loop %d" % (p, pi, loop))
+            break
+        if loop >= 0:
+            on_loop.setdefault(loop, []).append(p)
+    if [p for p in range(n) if flags[p]] != boundary:
+        problems.append("points.ply: boundary flags differ from boundary.txt")
+    if any(not set(ps) <= set(loops[l][1]) for l, ps in on_loop.items()):
+        problems.append("points.ply: a loop id names a point not on that loop")
+if line.get("command") != "detect" or line.get("out") != out or line.get("points") != n:
+    problems.append("JSON line: " + json.dumps(line)[:200])
+elif line.get("loops") != len(loops) or line.get("boundary_points") != len(boundary):
+    problems.append("JSON line counts: " + json.dumps(line)[:200])
+elif sum(line["loop_types"].values()) != len(loops):
+    problems.append("JSON line loop_types: " + json.dumps(line["loop_types"]))
+print("; ".join(problems) or "ok")
+PY
+}
+
+expect_error "detect: bad --method" "--method: must be one of combined, feature, topological; got 'best'" \
+  detect "$good" --method best
+expect_error "detect: bad --boundary" "--boundary: must be one of tightest, minimal, search, constricted; got 'loose'" \
+  detect "$good" --boundary loose
+expect_error "detect: --threshold above 1" "--threshold: must be between 0 and 1, got '1.5'" \
+  detect "$good" --threshold 1.5
+expect_error "detect: --threshold below 0" "--threshold: must be between 0 and 1, got '-0.1'" \
+  detect "$good" --threshold -0.1
+expect_error "detect: --threshold nan" "--threshold: must be a finite number, got 'nan'" \
+  detect "$good" --threshold nan
+expect_error "detect: --threshold abc" "--threshold: 'abc' is not a number" detect "$good" --threshold abc
+expect_error "detect: bad input" "nan.xyz: point 1 \(line 2\): coordinate y is NaN" detect "$in/nan.xyz"
+expect_error "detect: --out under a file" "$in/not_a_dir/d: cannot create the output directory: Not a directory" \
+  detect "$good" --out "$in/not_a_dir/d"
+expect_error "detect: --out in /proc" "/proc/holes3d-test: cannot create the output directory" \
+  detect "$good" --out /proc/holes3d-test
+expect_error "detect: --out is a file" "$in/not_a_dir: exists and is not a directory" \
+  detect "$good" --out "$in/not_a_dir"
+# The output directory is checked before the input is even read.
+expect_error "detect: --out checked first" "$in/not_a_dir/d: cannot create" \
+  detect "$in/missing.ply" --out "$in/not_a_dir/d"
+# With the default directory, named after the cloud, a missing cloud is the error.
+expect_error "detect: missing cloud" "$in/missing.ply: no such file" detect "$in/missing.ply"
+if [ ! -e "$in/missing.holes" ]; then pass "detect: missing cloud creates no directory"; else fail "detect: missing cloud" "created $in/missing.holes"; fi
+
+mkdir "$in/det"
+cp "$good" "$in/det/cloud.ply"
+run detect "$in/det/cloud.ply"
+if [ "$rc" -ne 0 ]; then
+  fail "detect: default directory" "exit code $rc: $(head -c 600 "$tmp/err")"
+else
+  check=$(check_detect_dir "$in/det/cloud.holes" "$n" "$(tail -n 1 "$tmp/out")" 2)
+  if [ "$check" = ok ]; then pass "detect: default directory NAME.holes, four consistent files"; else fail "detect: default directory" "$check"; fi
+  if [ "$(json_field beta1)" = 1 ] && [ "$(json_field holes)" -ge 1 ]; then
+    pass "detect: beta1 = 1, at least one hole"
+  else
+    fail "detect: the hole" "$(tail -n 1 "$tmp/out")"
+  fi
+  if grep -q '^holes3d: reading' "$tmp/err"; then
+    fail "detect: no progress lines off a terminal" "$(cat "$tmp/err")"
+  elif grep -q '^  loops  *[0-9]' "$tmp/err"; then
+    pass "detect: summary on stderr, no progress lines off a terminal"
+  else
+    fail "detect: summary on stderr" "$(cat "$tmp/err")"
+  fi
+fi
+
+# points.ply holds the input's coordinates: read back, it is the same cloud.
+run betti "$in/det/cloud.holes/points.ply"
+if [ "$rc" -eq 0 ] && [ "$(json_result)" = "$reference" ]; then
+  pass "detect: points.ply reads back as the input cloud"
+else
+  fail "detect: points.ply read back" "rc $rc: $(head -c 300 "$tmp/err") $(json_result)"
+fi
+
+run detect "$good" --out "$in/det/new/nested" --threads 1 -q
+if [ "$rc" -ne 0 ]; then
+  fail "detect: --out" "exit code $rc: $(head -c 600 "$tmp/err")"
+else
+  check=$(check_detect_dir "$in/det/new/nested" "$n" "$(tail -n 1 "$tmp/out")" 2)
+  if [ "$check" = ok ] && [ ! -s "$tmp/err" ]; then pass "detect: --out creates the directory, --quiet"; else fail "detect: --out" "$check $(head -c 300 "$tmp/err")"; fi
+  same=yes
+  for file in boundary.txt loops.txt points.ply; do
+    cmp -s "$in/det/cloud.holes/$file" "$in/det/new/nested/$file" || same="no: $file differs"
+  done
+  if [ "$same" = yes ]; then pass "detect: --threads 1 writes the same files"; else fail "detect: --threads 1" "$same"; fi
+fi
+
+run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8
+if [ "$rc" -ne 0 ]; then
+  fail "detect: options" "exit code $rc: $(head -c 600 "$tmp/err")"
+else
+  check=$(python3 - "$in/det/options/report.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+want = {"method": "feature", "boundary": "search", "threshold": 0.25, "radius": 2.2, "k": 8,
+        "default_radius": False, "beta0": None, "beta1": None}
+bad = {k: d.get(k) for k, v in want.items() if d.get(k) != v}
+bad.update({"chosen": h["chosen"] for h in d["holes"] if h["chosen"] != "search"})
+print("ok" if not bad else json.dumps(bad))
+PY
+)
+  if [ "$check" = ok ]; then pass "detect: options recorded in report.json"; else fail "detect: options" "$check"; fi
+fi
+
+# A failed run leaves an earlier result untouched, no temporary, and no directory it created.
+cp -r "$in/det/cloud.holes" "$in/det/previous"
+run detect "$good" --out "$in/det/cloud.holes" --radius 1e9
+if [ "$rc" -eq 2 ] && diff -r "$in/det/previous" "$in/det/cloud.holes" >/dev/null; then
+  pass "detect: failed run keeps the previous files, no temporary"
+else
+  fail "detect: failed run over a result" "rc $rc: $(ls "$in/det/cloud.holes")"
+fi
+run detect "$in/nan.xyz" --out "$in/det/fresh/sub"
+if [ "$rc" -eq 2 ] && [ ! -e "$in/det/fresh" ]; then
+  pass "detect: failed run removes the directories it created"
+else
+  fail "detect: failed run" "rc $rc: $(ls -R "$in/det/fresh" 2>&1)"
+fi
+
 run --help
-if [ "$rc" -eq 0 ] && grep -q betti "$tmp/out" && grep -q cycles "$tmp/out"; then pass "--help"; else fail "--help" "rc $rc"; fi
+if [ "$rc" -eq 0 ] && grep -q betti "$tmp/out" && grep -q cycles "$tmp/out" && grep -q detect "$tmp/out"; then pass "--help"; else fail "--help" "rc $rc"; fi
+run detect --help
+if [ "$rc" -eq 0 ] && grep -q -- --out "$tmp/out" && grep -q -- --method "$tmp/out" &&
+  grep -q -- --boundary "$tmp/out" && grep -q -- --threshold "$tmp/out" && grep -q loops.txt "$tmp/out"; then
+  pass "detect --help"
+else
+  fail "detect --help" "rc $rc"
+fi
 run betti --help
 if [ "$rc" -eq 0 ] && grep -q -- --radius "$tmp/out" && grep -q -- --threads "$tmp/out"; then pass "betti --help"; else fail "betti --help" "rc $rc"; fi
 run cycles --help
@@ -276,6 +472,18 @@ if [ -n "$data_dir" ]; then
     pass "bundled example: beta0 = 1, beta1 = 3"
   else
     fail "bundled example" "rc $rc: $(tail -n 1 "$tmp/out") $(head -c 300 "$tmp/err")"
+  fi
+  cp "$data_dir/plane_holes.ply" "$in/plane_holes.ply"
+  run detect "$in/plane_holes.ply"
+  if [ "$rc" -ne 0 ]; then
+    fail "bundled example: detect" "rc $rc: $(head -c 300 "$tmp/err")"
+  else
+    check=$(check_detect_dir "$in/plane_holes.holes" 7445 "$(tail -n 1 "$tmp/out")" 4)
+    if [ "$check" = ok ] && [ "$(json_field holes)" -ge 3 ]; then
+      pass "bundled example: detect finds at least 4 loops, 3 of them holes"
+    else
+      fail "bundled example: detect" "$check $(tail -n 1 "$tmp/out")"
+    fi
   fi
 fi
 

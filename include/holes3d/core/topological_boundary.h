@@ -25,6 +25,10 @@ struct Topological_boundary
   /// B_min: the shortest cycle of the region graph (complex edges among initial + interior)
   /// winding once around the hole centre; vertices in loop order. Empty when not a hole.
   std::vector<Point_id> minimal;
+  /// The constricted boundary (ALGORITHMS.md section 5): the shortest winding cycle once the
+  /// shortcut edges from B_min to its max-angle vertices are added; never longer than B_min.
+  /// Equal to B_min without shortcut vertices; empty when not a hole.
+  std::vector<Point_id> constricted;
   /// Least-squares plane of B_initial: a point on it and its unit normal.
   std::array<double, 3> plane_point{};
   std::array<double, 3> plane_normal{};
@@ -41,13 +45,17 @@ struct Topological_boundary
 
 /// B_initial, P_interior and B_min for every essential edge of `persistence`, in the order of
 /// persistence.essential_edges. Geometric decisions (point in polygon, ray crossings) use
-/// CGAL's exact predicates on the projected coordinates.
+/// CGAL's exact predicates on the projected coordinates. `shortcut_vertices`, when not empty
+/// (one pair per point: its max-angle vertices), constrict each B_min (section 5); a point's
+/// own id in its pair means no vertex.
 /// \throws std::invalid_argument if the cloud is not the complex's, or `persistence` names edges
-///         the complex does not have or an essential edge whose ends the forest does not join.
+///         the complex does not have or an essential edge whose ends the forest does not join,
+///         or shortcut_vertices is neither empty nor one pair of point ids per point.
 std::vector<Topological_boundary>
 extract_topological_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
                                const Persistence& persistence,
-                               Execution execution = Execution::sequential);
+                               Execution execution = Execution::sequential,
+                               const std::vector<std::array<Point_id, 2>>& shortcut_vertices = {});
 
 } // namespace holes3d
 

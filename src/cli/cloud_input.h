@@ -1,0 +1,26 @@
+// The first two steps of every command: read the cloud, and refuse a radius (or k) whose graph
+// would not fit before building anything.
+#ifndef HOLES3D_CLI_CLOUD_INPUT_H
+#define HOLES3D_CLI_CLOUD_INPUT_H
+
+#include <holes3d/core/neighborhood_graph.h>
+#include <holes3d/core/types.h>
+
+#include <string>
+
+namespace holes3d::cli {
+
+/// read_points, and at least 3 points.
+/// \throws holes3d::Input_error
+Point_coordinates read_cloud(const std::string& path);
+
+/// Checks the graph of `options` (epsilon 0: epsilon_factor x the exact average spacing)
+/// against the memory and locality budget.
+/// \throws holes3d::Input_error if the default radius is 0 (coincident points), Usage_error if
+///         the budget is exceeded.
+void check_graph_size(const Point_coordinates& points, const std::string& path,
+                      const Neighborhood_options& options, Execution execution);
+
+} // namespace holes3d::cli
+
+#endif // HOLES3D_CLI_CLOUD_INPUT_H

@@ -1,0 +1,81 @@
+#include "output_directory.h"
+
+#include "arguments.h"
+
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+namespace holes3d::cli {
+
+namespace fs = std::filesystem;
+
+Output_directory::Output_directory(std::string path, const std::vector<std::string>& names)
+    : path_(std::move(path)), names_(names)
+{
+  if (path_.empty())
+    throw Usage_error("--out: empty directory name");
+  std::error_code error;
+  const fs::file_status status = fs::status(path_, error);
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw Usage_error(path_ + ": exists and is not a directory; --out needs a directory");
+  if (!fs::exists(status)) {
+    fs::path missing = fs::path(path_).lexically_normal();
+    if (!missing.has_filename()) // "dir/"
+      missing = missing.parent_path();
+    for (; !missing.empty() && !fs::exists(missing, error); missing = missing.parent_path())
+      created_.push_back(missing.string());
+    fs::create_directories(path_, error);
+    if (error) {
+      discard();
+      throw Usage_error(path_ + ": cannot create the output directory: " + error.message());
+    }
+  }
+  // A constructor that throws runs no destructor: clean up here.
+  try {
+    for (const std::string& name : names_)
+      files_.push_back(std::make_unique<Output_file>((fs::path(path_) / name).string()));
+  } catch (...) {
+    discard();
+    throw;
+  }
+}
+
+Output_directory::~Output_directory()
+{
+  if (!published_)
+    discard();
+}
+
+void Output_directory::discard() noexcept
+{
+  files_.clear();
+  for (const std::string& directory : created_) {
+    std::error_code error;
+    fs::remove(directory, error); // removes only an empty directory
+  }
+  created_.clear();
+}
+
+Output_file& Output_directory::file(const std::string& name)
+{
+  for (std::size_t i = 0; i < names_.size(); ++i)
+    if (names_[i] == name)
+      return *files_[i];
+  throw std::logic_error("Output_directory: no file " + name);
+}
+
+void Output_directory::write(const std::string& name, const std::string& content)
+{
+  file(name).write(content);
+}
+
+void Output_directory::publish()
+{
+  for (const std::unique_ptr<Output_file>& output : files_)
+    output->publish();
+  published_ = true;
+}
+
+} // namespace holes3d::cli

@@ -1,0 +1,434 @@
+// The detection pipeline (ALGORITHMS.md sections 0-6) on a plane with holes: every hole and the
+// outer border as closed loops on their rims, by each method; its bookkeeping; determinism.
+#include <holes3d/core/hole_detection.h>
+
+#include "support/clouds.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace holes3d;
+
+namespace {
+
+constexpr double side = 36, spacing = 1;
+
+const std::vector<test::Disc>& true_holes()
+{
+  static const std::vector<test::Disc> holes = {
+      {9, 9, 3.5}, {26, 10, 4}, {12, 26, 4.5}, {26, 26, 3.5}};
+  return holes;
+}
+
+const Point_coordinates& cloud()
+{
+  static const Point_coordinates points = test::plane_with_holes(side, spacing, true_holes(), 5);
+  return points;
+}
+
+Detection detect(Detection_method method, Boundary_kind kind = Boundary_kind::tightest,
+                 Execution execution = Execution::sequential)
+{
+  Detection_options options;
+  options.method = method;
+  options.boundary = kind;
+  return detect_holes_in_coordinates(cloud(), options, nullptr, execution);
+}
+
+/// Every vertex within 2 spacings of the rim circle of `hole`.
+bool on_rim(const std::vector<Point_id>& loop, const test::Disc& hole)
+{
+  const Point_coordinates& points = cloud();
+  return !loop.empty() && std::all_of(loop.begin(), loop.end(), [&](Point_id p) {
+    return std::abs(std::hypot(points[p][0] - hole.x, points[p][1] - hole.y) - hole.radius) <=
+           2 * spacing;
+  });
+}
+
+/// Every vertex within 2 spacings of the square's border.
+bool on_border(const std::vector<Point_id>& loop)
+{
+  const Point_coordinates& points = cloud();
+  return !loop.empty() && std::all_of(loop.begin(), loop.end(), [&](Point_id p) {
+    const auto& x = points[p];
+    return std::min({x[0], x[1], side - x[0], side - x[1]}) <= 2 * spacing;
+  });
+}
+
+/// For each true hole, the index of the one detected hole whose chosen boundary is on its rim
+/// (checked to be unique); the outer border's index last.
+std::vector<std::size_t> match(const Detection& detection, bool with_outer)
+{
+  std::vector<std::size_t> matched;
+  for (const test::Disc& hole : true_holes()) {
+    std::vector<std::size_t> on;
+    for (std::size_t h = 0; h < detection.holes.size(); ++h)
+      if (on_rim(detection.holes[h].boundary().vertices, hole))
+        on.push_back(h);
+    CAPTURE(hole.x, hole.y, hole.radius);
+    REQUIRE(on.size() == 1);
+    CHECK(detection.holes[on[0]].type == Loop_type::unknown);
+    matched.push_back(on[0]);
+  }
+  if (with_outer) {
+    std::vector<std::size_t> outer;
+    for (std::size_t h = 0; h < detection.holes.size(); ++h)
+      if (detection.holes[h].type == Loop_type::outer)
+        outer.push_back(h);
+    REQUIRE(outer.size() == 1);
+    CHECK(on_border(detection.holes[outer[0]].boundary().vertices));
+    matched.push_back(outer[0]);
+  }
+  CHECK(std::set<std::size_t>(matched.begin(), matched.end()).size() == matched.size());
+  CHECK(detection.holes.size() == matched.size()); // no false loops
+  return matched;
+}
+
+const Hole_boundary* get(const Detected_hole& hole, Boundary_kind kind)
+{
+  const std::optional<Hole_boundary>& b = kind == Boundary_kind::minimal       ? hole.minimal
+                                          : kind == Boundary_kind::constricted ? hole.constricted
+                                                                               : hole.search;
+  return b ? &*b : nullptr;
+}
+
+bool same_metrics(const Loop_metrics& a, const Loop_metrics& b)
+{
+  const double x[] = {a.mean_probability,
+                      a.interior_occupancy,
+                      a.data_side,
+                      a.data_side_spread,
+                      a.empty_radius,
+                      a.length,
+                      a.area,
+                      a.plane_rms,
+                      a.longest_step};
+  const double y[] = {b.mean_probability,
+                      b.interior_occupancy,
+                      b.data_side,
+                      b.data_side_spread,
+                      b.empty_radius,
+                      b.length,
+                      b.area,
+                      b.plane_rms,
+                      b.longest_step};
+  return std::memcmp(x, y, sizeof x) == 0 && a.vertex_count == b.vertex_count &&
+         a.interior_points == b.interior_points && a.closed == b.closed &&
+         a.plane_point == b.plane_point && a.plane_normal == b.plane_normal;
+}
+
+bool same_boundary(const std::optional<Hole_boundary>& a, const std::optional<Hole_boundary>& b)
+{
+  return a.has_value() == b.has_value() &&
+         (!a || (a->vertices == b->vertices && same_metrics(a->metrics, b->metrics)));
+}
+
+void check_bookkeeping(const Detection& detection, const Point_coordinates& points = cloud())
+{
+  const std::size_t n = points.size();
+  // The boundary points, ascending (header): the vertices of each reported boundary (rimless
+  // holes excepted) and of its hole's search loop, and the boundary points within 2 spacings
+  // of such a vertex.
+  std::set<Point_id> on_loops;
+  for (const Detected_hole& hole : detection.holes) {
+    if (!hole.rimless)
+      on_loops.insert(hole.boundary().vertices.begin(), hole.boundary().vertices.end());
+    if (hole.search)
+      on_loops.insert(hole.search->vertices.begin(), hole.search->vertices.end());
+  }
+  const double reach = 2 * detection.scale.average_spacing;
+  std::vector<Point_id> expected;
+  for (Point_id q = 0; q < n; ++q)
+    if (on_loops.count(q) || (detection.classification.is_boundary[q] &&
+                              std::any_of(on_loops.begin(), on_loops.end(), [&](Point_id p) {
+                                const auto &a = points[p], &b = points[q];
+                                return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
+                                                 (a[1] - b[1]) * (a[1] - b[1]) +
+                                                 (a[2] - b[2]) * (a[2] - b[2])) <= reach;
+                              })))
+      expected.push_back(q);
+  CHECK(detection.boundary_points == expected);
+  // loop_of_point: the first hole whose reported loop holds the point, else -1.
+  REQUIRE(detection.loop_of_point.size() == n);
+  for (Point_id p = 0; p < n; ++p) {
+    std::int32_t first = -1;
+    for (std::size_t h = 0; h < detection.holes.size() && first < 0; ++h) {
+      const auto& v = detection.holes[h].boundary().vertices;
+      if (std::find(v.begin(), v.end(), p) != v.end())
+        first = static_cast<std::int32_t>(h);
+    }
+    CHECK(detection.loop_of_point[p] == first);
+  }
+  // Deterministic order: by smallest vertex of the chosen loop.
+  for (std::size_t h = 0; h + 1 < detection.holes.size(); ++h) {
+    const auto& a = detection.holes[h].boundary().vertices;
+    const auto& b = detection.holes[h + 1].boundary().vertices;
+    CHECK(*std::min_element(a.begin(), a.end()) < *std::min_element(b.begin(), b.end()));
+  }
+  for (const Detected_hole& hole : detection.holes) {
+    CHECK(hole.chosen != Boundary_kind::tightest);
+    REQUIRE(get(hole, hole.chosen) != nullptr);
+    CHECK(&hole.boundary() == get(hole, hole.chosen));
+    CHECK(hole.boundary().metrics.closed);
+    CHECK(hole.boundary().metrics.vertex_count == hole.boundary().vertices.size());
+    CHECK(hole.minimal.has_value() == hole.constricted.has_value());
+  }
+  CHECK(detection.criteria.size() == n);
+  CHECK(detection.normals.size() == n);
+  CHECK(detection.classification.is_boundary.size() == n);
+}
+
+} // namespace
+
+TEST_CASE("detect_holes_in_coordinates: combined and feature find every hole and the border",
+          "[loops]")
+{
+  for (Detection_method method : {Detection_method::combined, Detection_method::feature}) {
+    CAPTURE(to_string(method));
+    const Detection detection = detect(method);
+    const std::vector<std::size_t> matched = match(detection, true);
+    check_bookkeeping(detection);
+    for (const Detected_hole& hole : detection.holes) {
+      CHECK_FALSE(hole.rimless);
+      REQUIRE(hole.search.has_value());
+      CHECK(hole.search->metrics.closed);
+    }
+    const Detected_hole& outer = detection.holes[matched.back()];
+    CHECK(outer.boundary().metrics.interior_occupancy > 0.5);
+    CHECK(outer.boundary().metrics.data_side > 0.5);
+    for (std::size_t i = 0; i < true_holes().size(); ++i) {
+      const Loop_metrics& metrics = detection.holes[matched[i]].boundary().metrics;
+      CHECK(metrics.interior_occupancy < 0.5);
+      CHECK(metrics.data_side < -0.5);
+    }
+    if (method == Detection_method::combined) {
+      REQUIRE(detection.beta_0);
+      REQUIRE(detection.beta_1);
+      CHECK(*detection.beta_0 == 1);
+      CHECK(*detection.beta_1 == true_holes().size());
+      // The topology sees each hole: each has its minimal and constricted boundaries.
+      for (std::size_t i = 0; i < true_holes().size(); ++i) {
+        const Detected_hole& hole = detection.holes[matched[i]];
+        REQUIRE(hole.minimal.has_value());
+        CHECK(on_rim(hole.minimal->vertices, true_holes()[i]));
+        CHECK(on_rim(hole.search->vertices, true_holes()[i]));
+      }
+      CHECK_FALSE(outer.minimal.has_value());
+    } else {
+      CHECK_FALSE(detection.beta_0);
+      CHECK_FALSE(detection.beta_1);
+      for (const Detected_hole& hole : detection.holes) {
+        CHECK(hole.chosen == Boundary_kind::search);
+        CHECK_FALSE(hole.minimal.has_value());
+      }
+    }
+  }
+}
+
+TEST_CASE("detect_holes_in_coordinates: the topological method finds the holes, not the border",
+          "[loops]")
+{
+  const Detection detection = detect(Detection_method::topological);
+  match(detection, false);
+  check_bookkeeping(detection);
+  CHECK(detection.searches == 0);
+  for (const Detected_hole& hole : detection.holes) {
+    CHECK(hole.type == Loop_type::unknown);
+    CHECK(hole.minimal.has_value());
+    CHECK(hole.constricted.has_value());
+    CHECK_FALSE(hole.search.has_value());
+    CHECK(hole.chosen != Boundary_kind::search);
+  }
+}
+
+TEST_CASE("detect_holes_in_coordinates: seeded extraction searches less than unseeded", "[loops]")
+{
+  const Detection combined = detect(Detection_method::combined);
+  const Detection feature = detect(Detection_method::feature);
+  CHECK(combined.searches > 0);
+  CHECK(combined.searches < feature.searches);
+  // The same boundary graph, and the same loops from both.
+  CHECK(combined.boundary_graph_edges == feature.boundary_graph_edges);
+  REQUIRE(combined.holes.size() == feature.holes.size());
+  std::set<std::set<Point_id>> from_combined, from_feature;
+  for (const Detected_hole& hole : combined.holes)
+    from_combined.insert({hole.search->vertices.begin(), hole.search->vertices.end()});
+  for (const Detected_hole& hole : feature.holes)
+    from_feature.insert({hole.search->vertices.begin(), hole.search->vertices.end()});
+  CHECK(from_combined == from_feature);
+}
+
+TEST_CASE("detect_holes_in_coordinates: which boundary is reported", "[loops]")
+{
+  const Detection tightest = detect(Detection_method::combined);
+  const std::vector<std::size_t> matched = match(tightest, true);
+  // The default: the shortest closed boundary whose vertices are (90 %) boundary points.
+  for (const Detected_hole& hole : tightest.holes) {
+    const double length = hole.boundary().metrics.length;
+    for (Boundary_kind kind :
+         {Boundary_kind::minimal, Boundary_kind::search, Boundary_kind::constricted}) {
+      const Hole_boundary* b = get(hole, kind);
+      if (!b || !b->metrics.closed)
+        continue;
+      std::size_t on = 0;
+      for (Point_id p : b->vertices)
+        on += tightest.classification.is_boundary[p];
+      if (10 * on >= 9 * b->vertices.size())
+        CHECK(length <= b->metrics.length);
+    }
+  }
+  for (Boundary_kind kind :
+       {Boundary_kind::minimal, Boundary_kind::search, Boundary_kind::constricted}) {
+    CAPTURE(to_string(kind));
+    const Detection chosen = detect(Detection_method::combined, kind);
+    match(chosen, true);
+    check_bookkeeping(chosen);
+    REQUIRE(chosen.holes.size() == tightest.holes.size());
+    std::size_t with_kind = 0;
+    for (const Detected_hole& hole : chosen.holes) {
+      const Hole_boundary* b = get(hole, kind);
+      if (b) {
+        ++with_kind;
+        CHECK(hole.chosen == kind);
+        CHECK(hole.boundary().vertices == b->vertices);
+      } else {
+        CHECK(hole.chosen != kind);
+      }
+    }
+    // Every hole has a search loop; all but the outer border have the topological ones.
+    CHECK(with_kind ==
+          (kind == Boundary_kind::search ? tightest.holes.size() : tightest.holes.size() - 1));
+  }
+}
+
+TEST_CASE("detect_holes_in_coordinates: sequential and parallel give identical results",
+          "[loops][determinism]")
+{
+  for (Detection_method method :
+       {Detection_method::combined, Detection_method::feature, Detection_method::topological}) {
+    CAPTURE(to_string(method));
+    const Detection a = detect(method, Boundary_kind::tightest, Execution::sequential);
+    const Detection b = detect(method, Boundary_kind::tightest, Execution::parallel);
+    CHECK(a.boundary_points == b.boundary_points);
+    CHECK(a.loop_of_point == b.loop_of_point);
+    CHECK(a.searches == b.searches);
+    CHECK(a.boundary_graph_edges == b.boundary_graph_edges);
+    CHECK(a.graph_edges == b.graph_edges);
+    CHECK(a.beta_0 == b.beta_0);
+    CHECK(a.beta_1 == b.beta_1);
+    CHECK(std::memcmp(&a.sampling_irregularity, &b.sampling_irregularity, sizeof(double)) == 0);
+    CHECK(a.normals == b.normals);
+    CHECK(a.classification.boundary_points == b.classification.boundary_points);
+    REQUIRE(a.holes.size() == b.holes.size());
+    for (std::size_t h = 0; h < a.holes.size(); ++h) {
+      CHECK(a.holes[h].type == b.holes[h].type);
+      CHECK(a.holes[h].chosen == b.holes[h].chosen);
+      CHECK(same_boundary(a.holes[h].minimal, b.holes[h].minimal));
+      CHECK(same_boundary(a.holes[h].constricted, b.holes[h].constricted));
+      CHECK(same_boundary(a.holes[h].search, b.holes[h].search));
+    }
+  }
+}
+
+TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options", "[loops]")
+{
+  const Point_coordinates& points = cloud();
+  Detection_options options;
+  std::vector<std::string> announced;
+  options.progress = [&announced](const std::string& stage) { announced.push_back(stage); };
+  const Normal_vectors up(points.size(), {0, 0, 1});
+  const Detection detection = detect_holes_in_coordinates(points, options, &up);
+  CHECK(detection.normals == up);
+  match(detection, true);
+  REQUIRE(!detection.seconds.empty());
+  std::vector<std::string> timed;
+  for (const auto& [stage, seconds] : detection.seconds) {
+    timed.push_back(stage);
+    CHECK(seconds >= 0);
+  }
+  CHECK(announced == timed);
+  CHECK(timed.front() == "neighborhood");
+
+  for (double bad : {-0.1, 1.1, std::nan("")}) {
+    Detection_options threshold;
+    threshold.threshold = bad;
+    CHECK_THROWS_AS(detect_holes_in_coordinates(points, threshold), std::invalid_argument);
+    Detection_options occupancy;
+    occupancy.outer_occupancy = bad;
+    CHECK_THROWS_AS(detect_holes_in_coordinates(points, occupancy), std::invalid_argument);
+  }
+  const Normal_vectors fewer(points.size() - 1, {0, 0, 1});
+  CHECK_THROWS_AS(detect_holes_in_coordinates(points, {}, &fewer), std::invalid_argument);
+  Detection_options no_k;
+  no_k.neighborhood.k = 0;
+  CHECK_THROWS_AS(detect_holes_in_coordinates(points, no_k), std::invalid_argument);
+}
+
+TEST_CASE("detect_holes_in_coordinates: the one hole of a closed scan, which topology cannot see",
+          "[loops]")
+{
+  // A sphere without a cap: beta_1 = 0, so only the unseeded search can find the opening.
+  const double cap = 0.6;
+  const Point_coordinates points = test::sphere(2000, 1, {{{0, 0, 1}, cap}});
+  const double spacing_on_sphere = std::sqrt(4 * test::pi / 2000);
+  Detection_options options;
+  const Detection combined = detect_holes_in_coordinates(points, options);
+  REQUIRE(combined.beta_1);
+  CHECK(*combined.beta_1 == 0);
+  REQUIRE(combined.holes.size() == 1);
+  const Detected_hole& hole = combined.holes[0];
+  CHECK(hole.type == Loop_type::unknown);
+  CHECK_FALSE(hole.minimal.has_value());
+  REQUIRE(hole.search.has_value());
+  CHECK(hole.boundary().metrics.closed);
+  CHECK(hole.boundary().metrics.data_side < 0);
+  for (Point_id p : hole.boundary().vertices) {
+    const double polar = std::acos(std::clamp(points[p][2], -1.0, 1.0));
+    CHECK(std::abs(polar - cap) <= 2 * spacing_on_sphere);
+  }
+  options.method = Detection_method::topological;
+  CHECK(detect_holes_in_coordinates(points, options).holes.empty());
+}
+
+TEST_CASE("detect_holes_in_coordinates: the opening of a fully sampled torus is a rimless hole",
+          "[loops]")
+{
+  const Point_coordinates points = test::torus(60, 16, 3, 1);
+  const auto around_axis = [&points](const std::vector<Point_id>& loop) {
+    double angle = 0;
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const auto& a = points[loop[i]];
+      const auto& b = points[loop[(i + 1) % loop.size()]];
+      angle += std::atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]);
+    }
+    return std::abs(std::lround(angle / (2 * test::pi)));
+  };
+  Detection_options options;
+  const Detection combined = detect_holes_in_coordinates(points, options);
+  check_bookkeeping(combined, points);
+  CHECK(combined.boundary_graph_edges == 0); // no boundary points, no rim
+  REQUIRE(combined.holes.size() == 1);
+  const Detected_hole& hole = combined.holes[0];
+  CHECK(hole.rimless);
+  CHECK(hole.type == Loop_type::unknown);
+  CHECK_FALSE(hole.search.has_value());
+  REQUIRE(hole.minimal.has_value());
+  CHECK(hole.boundary().metrics.closed);
+  CHECK(around_axis(hole.boundary().vertices) == 1);
+  // Its loop runs over the surface: no boundary points, but the points know their loop.
+  CHECK(combined.boundary_points.empty());
+  for (Point_id p : hole.boundary().vertices)
+    CHECK(combined.loop_of_point[p] == 0);
+
+  options.method = Detection_method::feature;
+  CHECK(detect_holes_in_coordinates(points, options).holes.empty());
+}

@@ -1,0 +1,239 @@
+// Per-loop metrics (ALGORITHMS.md section 6) on known polygons: lengths, areas and planes in
+// closed form, and the interior test on a loop around a hole and around a filled disc.
+#include <holes3d/core/loop_metrics.h>
+#include <holes3d/core/neighborhood_graph.h>
+
+#include "support/clouds.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+using namespace holes3d;
+
+namespace {
+
+/// No neighbourhood edges: the metrics of the polygon alone.
+Neighborhood_graph no_edges(std::size_t n)
+{
+  return Neighborhood_graph(std::vector<std::size_t>(n + 1, 0), {});
+}
+
+std::vector<Point_id> first_ids(std::size_t m)
+{
+  std::vector<Point_id> ids(m);
+  for (std::size_t i = 0; i < m; ++i)
+    ids[i] = static_cast<Point_id>(i);
+  return ids;
+}
+
+/// Rotates about the axis (1, 2, 2) / 3 by 0.7 rad and shifts: a plane in general position.
+std::array<double, 3> place(const std::array<double, 3>& p)
+{
+  const double axis[] = {1.0 / 3, 2.0 / 3, 2.0 / 3};
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  const double d = axis[0] * p[0] + axis[1] * p[1] + axis[2] * p[2];
+  const double cross[] = {axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2],
+                          axis[0] * p[1] - axis[1] * p[0]};
+  std::array<double, 3> q;
+  for (int k = 0; k < 3; ++k)
+    q[k] = p[k] * c + cross[k] * s + axis[k] * d * (1 - c) + 5.0 * (k + 1);
+  return q;
+}
+
+/// m points on the circle of radius `radius` about the origin (z = 0) first, then the others.
+Point_coordinates ring_then(std::size_t m, double radius, const Point_coordinates& others)
+{
+  Point_coordinates points = test::circle(m, radius);
+  points.insert(points.end(), others.begin(), others.end());
+  return points;
+}
+
+} // namespace
+
+TEST_CASE("measure_loop: a regular polygon on a tilted plane", "[loops]")
+{
+  const std::size_t m = 9;
+  const double radius = 2;
+  Point_coordinates points = test::circle(m, radius);
+  for (auto& p : points)
+    p = place(p);
+  std::vector<double> probabilities(m);
+  for (std::size_t i = 0; i < m; ++i)
+    probabilities[i] = 0.1 * double(i);
+  const double side = 2 * radius * std::sin(test::pi / double(m));
+  const std::vector<Point_id> loop = first_ids(m);
+
+  const Loop_metrics metrics =
+      measure_loop(points, no_edges(m), probabilities, loop, 0.5, side * (1 + 1e-9));
+  CHECK(metrics.vertex_count == m);
+  CHECK(metrics.length == Approx(double(m) * side));
+  CHECK(metrics.area == Approx(0.5 * double(m) * radius * radius * std::sin(2 * test::pi / m)));
+  CHECK(metrics.plane_rms == Approx(0).margin(1e-9));
+  CHECK(metrics.longest_step == Approx(side));
+  CHECK(metrics.mean_probability == Approx(0.4));
+  CHECK(metrics.closed);
+  // The plane: the centre, and the rotated z axis up to sign.
+  const std::array<double, 3> centre = place({0, 0, 0});
+  const std::array<double, 3> up = place({0, 0, 1});
+  double alignment = 0;
+  for (int k = 0; k < 3; ++k) {
+    CHECK(metrics.plane_point[k] == Approx(centre[k]));
+    alignment += metrics.plane_normal[k] * (up[k] - centre[k]);
+  }
+  CHECK(std::abs(alignment) == Approx(1));
+  CHECK(metrics.interior_points == 0);
+  CHECK(metrics.data_side == 0); // no neighbours: no side
+
+  // One step shorter than a side opens it; reversing the loop changes nothing measured.
+  CHECK_FALSE(
+      measure_loop(points, no_edges(m), probabilities, loop, 0.5, side * (1 - 1e-9)).closed);
+  std::vector<Point_id> reversed(loop.rbegin(), loop.rend());
+  const Loop_metrics backwards =
+      measure_loop(points, no_edges(m), probabilities, reversed, 0.5, side * 1.01);
+  CHECK(backwards.length == Approx(metrics.length));
+  CHECK(backwards.area == Approx(metrics.area));
+}
+
+TEST_CASE("measure_loop: a rectangle, a gap, and loops too short to close", "[loops]")
+{
+  const Point_coordinates points = {{0, 0, 0}, {3, 0, 0}, {3, 2, 0}, {0, 2, 0}, {1.5, 1, 0}};
+  const std::vector<double> probabilities = {1, 0.5, 0.5, 1, 0};
+  const Neighborhood_graph graph = no_edges(points.size());
+  const Loop_metrics rectangle = measure_loop(points, graph, probabilities, {0, 1, 2, 3}, 1, 3);
+  CHECK(rectangle.length == Approx(10));
+  CHECK(rectangle.area == Approx(6));
+  CHECK(rectangle.longest_step == Approx(3));
+  CHECK(rectangle.mean_probability == Approx(0.75));
+  CHECK(rectangle.closed);
+  CHECK(std::abs(rectangle.plane_normal[2]) == Approx(1));
+  CHECK(rectangle.plane_point[0] == Approx(1.5));
+  CHECK(rectangle.plane_point[1] == Approx(1));
+  CHECK_FALSE(measure_loop(points, graph, probabilities, {0, 1, 2, 3}, 1, 2.9).closed);
+  // The closing step counts: a triangle with its long side closing the loop.
+  const Loop_metrics triangle = measure_loop(points, graph, probabilities, {1, 2, 0}, 1, 3.5);
+  CHECK(triangle.longest_step == Approx(std::sqrt(13.0)));
+  CHECK(triangle.length == Approx(5 + std::sqrt(13.0)));
+  CHECK_FALSE(triangle.closed);
+
+  const Loop_metrics two = measure_loop(points, graph, probabilities, {0, 1}, 1, 10);
+  CHECK(two.vertex_count == 2);
+  CHECK(two.length == Approx(6));
+  CHECK_FALSE(two.closed);
+  const Loop_metrics empty = measure_loop(points, graph, probabilities, {}, 1, 10);
+  CHECK(empty.vertex_count == 0);
+  CHECK_FALSE(empty.closed);
+}
+
+TEST_CASE("measure_loop: plane_rms of a loop with alternating z offsets", "[loops]")
+{
+  const std::size_t m = 16;
+  const double delta = 0.05;
+  Point_coordinates points = test::circle(m, 3);
+  for (std::size_t i = 0; i < m; ++i)
+    points[i][2] = i % 2 == 0 ? delta : -delta;
+  const Loop_metrics metrics =
+      measure_loop(points, no_edges(m), std::vector<double>(m, 1), first_ids(m), 1, 2);
+  CHECK(metrics.plane_rms == Approx(delta));
+  CHECK(std::abs(metrics.plane_normal[2]) == Approx(1));
+  CHECK(metrics.plane_point[2] == Approx(0).margin(1e-12));
+  CHECK(metrics.closed);
+}
+
+TEST_CASE("measure_loop: a loop around a hole and one around a filled disc", "[loops]")
+{
+  const double h = 1, rho = 5;
+  const std::size_t m = 32; // rim step 2 pi rho / m ~ h
+  test::Random random(3);
+  const auto jittered = [&random, h](double x, double y) {
+    return std::array<double, 3>{x + 0.2 * h * random.uniform(-1, 1),
+                                 y + 0.2 * h * random.uniform(-1, 1), 0};
+  };
+  const std::vector<Point_id> loop = first_ids(m);
+
+  SECTION("a hole: data only outside the rim")
+  {
+    Point_coordinates outside;
+    for (int i = -12; i <= 12; ++i)
+      for (int j = -12; j <= 12; ++j)
+        if (std::hypot(i * h, j * h) > rho + 0.6 * h)
+          outside.push_back(jittered(i * h, j * h));
+    const Point_coordinates points = ring_then(m, rho, outside);
+    const Neighborhood neighborhood = build_neighborhood(points, {});
+    std::vector<double> probabilities(points.size(), 0);
+    std::fill(probabilities.begin(), probabilities.begin() + m, 0.8);
+    const Loop_metrics metrics =
+        measure_loop(points, neighborhood.graph, probabilities, loop, h, 2 * h);
+    CHECK(metrics.closed);
+    CHECK(metrics.mean_probability == Approx(0.8));
+    CHECK(metrics.interior_points == 0);
+    CHECK(metrics.interior_occupancy == Approx(0).margin(1e-12));
+    CHECK(metrics.data_side < -0.5);
+    CHECK(metrics.data_side_spread >= -metrics.data_side);
+    CHECK(metrics.empty_radius == Approx(rho).epsilon(0.02));
+    CHECK(metrics.plane_rms == Approx(0).margin(1e-12));
+    // The reversed loop bounds the same side.
+    const std::vector<Point_id> reversed(loop.rbegin(), loop.rend());
+    const Loop_metrics backwards =
+        measure_loop(points, neighborhood.graph, probabilities, reversed, h, 2 * h);
+    CHECK(backwards.data_side == Approx(metrics.data_side));
+    CHECK(backwards.empty_radius == Approx(metrics.empty_radius));
+
+    // A second sheet above the hole projects inside the loop but is not reached from it.
+    Point_coordinates with_sheet = points;
+    for (int i = -3; i <= 3; ++i)
+      for (int j = -3; j <= 3; ++j)
+        with_sheet.push_back({i * 0.5 * h, j * 0.5 * h, 8 * h});
+    const Neighborhood sheet_neighborhood = build_neighborhood(with_sheet, {});
+    probabilities.resize(with_sheet.size(), 0);
+    const Loop_metrics sheet =
+        measure_loop(with_sheet, sheet_neighborhood.graph, probabilities, loop, h, 2 * h);
+    CHECK(sheet.interior_points == 0);
+    CHECK(sheet.interior_occupancy == Approx(0).margin(1e-12));
+    CHECK(sheet.empty_radius == Approx(rho).epsilon(0.02));
+  }
+  SECTION("a filled disc: data only inside the rim")
+  {
+    Point_coordinates inside;
+    for (int i = -6; i <= 6; ++i)
+      for (int j = -6; j <= 6; ++j)
+        if (std::hypot(i * h, j * h) < rho - 0.6 * h)
+          inside.push_back(jittered(i * h, j * h));
+    const Point_coordinates points = ring_then(m, rho, inside);
+    const Neighborhood neighborhood = build_neighborhood(points, {});
+    const Loop_metrics metrics = measure_loop(
+        points, neighborhood.graph, std::vector<double>(points.size(), 0.5), loop, h, 2 * h);
+    CHECK(metrics.closed);
+    CHECK(metrics.interior_points == inside.size());
+    CHECK(metrics.interior_occupancy > 0.9);
+    CHECK(metrics.interior_occupancy <= 1);
+    CHECK(metrics.data_side > 0.5);
+    CHECK(metrics.empty_radius == 0); // not computed for a border around data
+    CHECK(metrics.area == Approx(0.5 * double(m) * rho * rho * std::sin(2 * test::pi / m)));
+  }
+}
+
+TEST_CASE("measure_loop: rejects bad arguments", "[loops]")
+{
+  const Point_coordinates points = test::circle(6, 1);
+  const Neighborhood_graph graph = no_edges(6);
+  const std::vector<double> probabilities(6, 1);
+  const std::vector<Point_id> loop = first_ids(6);
+  CHECK_NOTHROW(measure_loop(points, graph, probabilities, loop, 1, 1));
+  CHECK_THROWS_AS(measure_loop(points, no_edges(5), probabilities, loop, 1, 1),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(measure_loop(points, graph, std::vector<double>(5, 1), loop, 1, 1),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(measure_loop(points, graph, probabilities, {0, 1, 6}, 1, 1),
+                  std::invalid_argument);
+  for (double bad : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    CHECK_THROWS_AS(measure_loop(points, graph, probabilities, loop, bad, 1),
+                    std::invalid_argument);
+    CHECK_THROWS_AS(measure_loop(points, graph, probabilities, loop, 1, bad),
+                    std::invalid_argument);
+  }
+}
