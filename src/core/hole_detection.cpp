@@ -258,7 +258,8 @@ double fraction_near(const std::vector<Point_id>& cycle, const Neighborhood_grap
 
 /// The boundary `kind` when the hole has it; `tightest`: the shortest closed boundary with at
 /// least 90 % of its vertices boundary points (on the rim, not cutting through data), else the
-/// search loop, else the constricted one.
+/// search loop, else the minimal one (it keeps every epsilon-step of the rim; the constricted
+/// one jumps along the long max-angle shortcuts).
 Boundary_kind choose(const Detected_hole& hole, Boundary_kind kind,
                      const std::vector<std::uint8_t>& is_boundary)
 {
@@ -272,7 +273,7 @@ Boundary_kind choose(const Detected_hole& hole, Boundary_kind kind,
     return kind;
   const Boundary_kind order[] = {Boundary_kind::search, Boundary_kind::constricted,
                                  Boundary_kind::minimal};
-  Boundary_kind best = hole.search ? Boundary_kind::search : Boundary_kind::constricted;
+  Boundary_kind best = hole.search ? Boundary_kind::search : Boundary_kind::minimal;
   double best_length = std::numeric_limits<double>::infinity();
   for (Boundary_kind k : order) {
     if (!has(k))
@@ -449,17 +450,17 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
         hole_of_point[p] = static_cast<std::int32_t>(holes.size());
       holes.push_back(std::move(hole));
     }
-    // Each topological hole joins the loop most of it lies on. One that no loop is near is
-    // kept when it surrounds a gap (judge) and either most of its vertices are boundary points
-    // or, without a rim in the cloud (a fully sampled handle or torus, thesis Fig. 3-6), its
-    // gap is wider than the neighbourhoods.
-    std::vector<Detected_hole> unclosed;
+    // Each topological hole joins the hole most of it lies near (several essential classes may
+    // surround one hole: the first gives its boundaries, the others are the same hole). One
+    // that no hole is near is kept when it surrounds a gap (judge) and either most of its
+    // vertices are boundary points, a rim the boundary graph did not close (a small hole,
+    // whose loop would be shorter than the loop-length rule allows), or, without a rim in the
+    // cloud (a fully sampled handle or torus, thesis Fig. 3-6), its gap is wider than the
+    // neighbourhoods.
     for (const Topological_boundary& cycle : cycles) {
       double best_fraction = 0.5;
       std::int32_t match = no_loop;
       for (std::size_t h = 0; h < holes.size(); ++h) {
-        if (holes[h].minimal)
-          continue;
         const double fraction = fraction_near(cycle.minimal, neighborhood.graph, hole_of_point,
                                               static_cast<std::int32_t>(h));
         if (fraction > best_fraction) {
@@ -467,33 +468,30 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
           match = static_cast<std::int32_t>(h);
         }
       }
-      if (match == no_loop) {
-        Detected_hole hole;
-        hole.minimal = measure(cycle.minimal);
-        hole.constricted = measure(cycle.constricted);
-        const Loop_metrics& metrics = hole.minimal->metrics;
-        const double spacing_here = local_spacing(cycle.minimal);
-        if (judge(metrics, options, detection.sampling_irregularity, spacing_here) !=
-            Loop_verdict::hole)
-          continue;
-        // The points confirm a rim the boundary graph did not close (a small hole, whose
-        // loop would be shorter than the loop-length rule allows)...
-        if (2 * count_boundary_points(cycle.constricted, detection.classification) >=
-            cycle.constricted.size()) {
-          unclosed.push_back(std::move(hole));
-          continue;
+      if (match != no_loop) {
+        Detected_hole& hole = holes[static_cast<std::size_t>(match)];
+        if (!hole.minimal) {
+          hole.minimal = measure(cycle.minimal);
+          hole.constricted = measure(cycle.constricted);
         }
-        // ... or there is no rim, and the gap is wider than the neighbourhoods.
-        hole.rimless = true;
-        if (metrics.empty_radius >= options.rimless_min_radius_factor * spacing_here)
-          unclosed.push_back(std::move(hole));
         continue;
       }
-      holes[static_cast<std::size_t>(match)].minimal = measure(cycle.minimal);
-      holes[static_cast<std::size_t>(match)].constricted = measure(cycle.constricted);
-    }
-    for (Detected_hole& hole : unclosed)
+      Detected_hole hole;
+      hole.minimal = measure(cycle.minimal);
+      hole.constricted = measure(cycle.constricted);
+      const Loop_metrics& metrics = hole.minimal->metrics;
+      const double spacing_here = local_spacing(cycle.minimal);
+      if (judge(metrics, options, detection.sampling_irregularity, spacing_here) !=
+          Loop_verdict::hole)
+        continue;
+      hole.rimless = 2 * count_boundary_points(cycle.constricted, detection.classification) <
+                     cycle.constricted.size();
+      if (hole.rimless && metrics.empty_radius < options.rimless_min_radius_factor * spacing_here)
+        continue;
+      for (Point_id p : cycle.minimal)
+        hole_of_point[p] = static_cast<std::int32_t>(holes.size());
       holes.push_back(std::move(hole));
+    }
   }
 
   for (Detected_hole& hole : holes)

@@ -101,19 +101,38 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
   tree.build(); // before the concurrent queries: the tree builds lazily otherwise
   const K_neighbor_search::Distance distance(point_map);
 
-  // Pass 1: the per-point spacing, CGAL's definition (the mean over the 7 nearest points, the
-  // query itself included).
+  // Pass 1, one k-nearest search per point: the per-point spacing, CGAL's definition (the mean
+  // distance to the 7 nearest points, the query itself included), and the k + 1 nearest others
+  // in (distance, id) order, kept for pass 2.
+  const std::size_t kept = std::min(n - 1, std::max(k + 1, spacing_neighbors));
+  std::vector<Point_id> nearest(n * kept);
   std::vector<double> spacing(n);
   internal::parallel_for(n, execution, [&](std::size_t j) {
-    K_neighbor_search search(tree, cgal_points[j], static_cast<unsigned int>(spacing_neighbors + 1),
-                             0, true, distance);
-    std::size_t found = 0;
-    double sum = 0;
+    const Point_id i = order[j];
+    K_neighbor_search search(tree, cgal_points[j], static_cast<unsigned int>(kept + 1), 0, true,
+                             distance);
+    std::vector<std::pair<double, Point_id>> by_distance;
+    bool self_seen = false;
     for (const auto& neighbor : search) {
-      sum += std::sqrt(neighbor.second);
-      ++found;
+      // The query itself, or a duplicate of it in its place when the search returned kept + 1
+      // others: either way one distance 0 stands for the query.
+      if (order[neighbor.first] == i) {
+        self_seen = true;
+        continue;
+      }
+      by_distance.emplace_back(squared_distance(points[i], points[order[neighbor.first]]),
+                               order[neighbor.first]);
     }
-    spacing[order[j]] = sum / static_cast<double>(found);
+    std::sort(by_distance.begin(), by_distance.end());
+    if (!self_seen)
+      by_distance.pop_back();
+    double sum = 0;
+    const std::size_t used = std::min(spacing_neighbors, by_distance.size());
+    for (std::size_t r = 0; r < used; ++r)
+      sum += std::sqrt(by_distance[r].first);
+    spacing[i] = sum / static_cast<double>(used + 1);
+    for (std::size_t r = 0; r < kept; ++r)
+      nearest[std::size_t(i) * kept + r] = by_distance[r].second;
   });
   double spacing_sum = 0;
   for (double s : spacing)
@@ -127,43 +146,38 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
   const double epsilon = result.scale.epsilon;
 
   // Pass 2: N_eps(p) u N_k(p), the k nearest taken in (distance, id) order so that ties do not
-  // depend on the tree. One k-nearest search finds k + 1 others: when the k-th is strictly
-  // closer than the next one and farther than epsilon, they hold the whole ball and no tie
-  // crosses the k-th place, so nothing else is needed (the common case for k = 24). Otherwise a
-  // ball search over max(epsilon, k-th distance) gathers every candidate. Search radii are
-  // widened a little; membership is decided on our own squared distances.
+  // depend on the tree. When the k-th nearest is strictly closer than the next one and farther
+  // than epsilon, the k nearest hold the whole ball and no tie crosses the k-th place: pass 1's
+  // list is the row (the common case for k = 24). Otherwise a ball search over
+  // max(epsilon, k-th distance) gathers every candidate. Search radii are widened a little;
+  // membership is decided on our own squared distances.
   std::vector<std::vector<Point_id>> rows(n);
   const double epsilon2 = epsilon * epsilon;
   internal::parallel_for(n, execution, [&](std::size_t j) {
     const Point_id i = order[j];
-    std::vector<std::pair<double, Point_id>> by_distance;
-    K_neighbor_search search(tree, cgal_points[j], static_cast<unsigned int>(k + 2), 0, true,
-                             distance);
-    for (const auto& neighbor : search)
-      if (order[neighbor.first] != i)
-        by_distance.emplace_back(squared_distance(points[i], points[order[neighbor.first]]),
-                                 order[neighbor.first]);
-    std::sort(by_distance.begin(), by_distance.end());
-    const bool complete = by_distance.size() > k && by_distance[k - 1].first > epsilon2 &&
-                          by_distance[k - 1].first < by_distance[k].first;
-    if (!complete) {
-      const double kth = by_distance.size() >= k ? std::sqrt(by_distance[k - 1].first) : 0;
+    const Point_id* list = nearest.data() + std::size_t(i) * kept;
+    const auto d2 = [&](std::size_t r) { return squared_distance(points[i], points[list[r]]); };
+    std::vector<Point_id>& row = rows[i];
+    if (kept > k && d2(k - 1) > epsilon2 && d2(k - 1) < d2(k)) {
+      row.assign(list, list + k);
+    } else {
+      const double kth = std::sqrt(d2(k - 1));
       std::vector<Point_id> candidates;
       tree.search(std::back_inserter(candidates),
                   Fuzzy_sphere(cgal_points[j], std::max(epsilon, kth) * (1 + 1e-9) + 1e-300, 0,
                                Traits(point_map)));
-      by_distance.clear();
+      std::vector<std::pair<double, Point_id>> by_distance;
       for (Point_id slot : candidates)
         if (order[slot] != i)
           by_distance.emplace_back(squared_distance(points[i], points[order[slot]]), order[slot]);
       std::sort(by_distance.begin(), by_distance.end());
+      for (std::size_t r = 0; r < by_distance.size(); ++r)
+        if (r < k || by_distance[r].first <= epsilon2)
+          row.push_back(by_distance[r].second);
     }
-    std::vector<Point_id>& row = rows[i];
-    for (std::size_t r = 0; r < by_distance.size(); ++r)
-      if (r < k || by_distance[r].first <= epsilon2)
-        row.push_back(by_distance[r].second);
     std::sort(row.begin(), row.end());
   });
+  nearest = {};
 
   // Symmetrise: q in row p or p in row q. Count, then fill, then sort and deduplicate each row.
   std::vector<std::size_t> degree(n, 0);

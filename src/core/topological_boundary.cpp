@@ -351,7 +351,9 @@ Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex
 /// Shares the holes out among the essential edges: a maximum matching of essential edges to
 /// holes they enclose (a gap of their polygon), by augmenting paths in edge order, each edge
 /// trying its gaps largest first. Two gaps are one hole when at least half the rim of the
-/// smaller is on the rim of the other (adjacent holes share a few rim points at most). The
+/// smaller is on the rim of the other (adjacent holes share a few rim points at most) and each
+/// centre lies in the other's empty circle (a small gap of the sampling at the rim of a large
+/// hole shares most of its few rim points with it, yet is another hole). The
 /// winding parities of the essential cycles around the holes form an invertible matrix when
 /// each class is a sum of hole classes, so such a matching covers every edge; an edge left over
 /// encloses only holes other classes account for: a handle or tunnel loop.
@@ -360,10 +362,13 @@ std::vector<std::uint32_t> match_holes(const std::vector<Cycle_analysis>& analys
 {
   std::vector<std::size_t> first_gap(analyses.size() + 1, 0);
   std::vector<const Gap*> gaps;
+  std::vector<std::array<double, 3>> centres;
   for (std::size_t i = 0; i < analyses.size(); ++i) {
     first_gap[i + 1] = first_gap[i] + analyses[i].gaps.size();
-    for (const Gap& gap : analyses[i].gaps)
+    for (const Gap& gap : analyses[i].gaps) {
       gaps.push_back(&gap);
+      centres.push_back(analyses[i].frame.lift(gap.centre));
+    }
   }
   std::unordered_map<Point_id, std::vector<std::size_t>> gaps_at;
   for (std::size_t g = 0; g < gaps.size(); ++g)
@@ -376,7 +381,9 @@ std::vector<std::uint32_t> match_holes(const std::vector<Cycle_analysis>& analys
         ++shared[{entry.second[a], entry.second[b]}];
   Disjoint_sets holes(gaps.size());
   for (const auto& [pair, count] : shared)
-    if (2 * count >= std::min(gaps[pair.first]->rim.size(), gaps[pair.second]->rim.size()))
+    if (2 * count >= std::min(gaps[pair.first]->rim.size(), gaps[pair.second]->rim.size()) &&
+        distance(centres[pair.first], centres[pair.second]) <
+            std::min(gaps[pair.first]->radius, gaps[pair.second]->radius))
       holes.unite(pair.first, pair.second);
   const auto hole_of = [&](std::size_t i, std::size_t g) { return holes.find(first_gap[i] + g); };
 
