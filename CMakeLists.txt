@@ -51,6 +51,7 @@ add_library(holes3d
   src/core/boundary_graph.cpp
   src/core/loop_extraction.cpp
   src/core/loop_metrics.cpp
+  src/core/hole_classification.cpp
   src/core/hole_detection.cpp
 )
 add_library(holes3d::holes3d ALIAS holes3d)

@@ -3,6 +3,7 @@
 #include <holes3d/core/hole_detection.h>
 
 #include "support/clouds.h"
+#include "support/loop_geometry.h"
 
 #include <catch2/catch.hpp>
 
@@ -76,7 +77,7 @@ std::vector<std::size_t> match(const Detection& detection, bool with_outer)
         on.push_back(h);
     CAPTURE(hole.x, hole.y, hole.radius);
     REQUIRE(on.size() == 1);
-    CHECK(detection.holes[on[0]].type == Loop_type::unknown);
+    CHECK(detection.holes[on[0]].type == Loop_type::surface);
     matched.push_back(on[0]);
   }
   if (with_outer) {
@@ -242,7 +243,7 @@ TEST_CASE("detect_holes_in_coordinates: the topological method finds the holes, 
   check_bookkeeping(detection);
   CHECK(detection.searches == 0);
   for (const Detected_hole& hole : detection.holes) {
-    CHECK(hole.type == Loop_type::unknown);
+    CHECK(hole.type == Loop_type::surface);
     CHECK(hole.minimal.has_value());
     CHECK(hole.constricted.has_value());
     CHECK_FALSE(hole.search.has_value());
@@ -419,7 +420,7 @@ TEST_CASE("detect_holes_in_coordinates: the opening of a fully sampled torus is 
   REQUIRE(combined.holes.size() == 1);
   const Detected_hole& hole = combined.holes[0];
   CHECK(hole.rimless);
-  CHECK(hole.type == Loop_type::unknown);
+  CHECK(hole.type == Loop_type::physical);
   CHECK_FALSE(hole.search.has_value());
   REQUIRE(hole.minimal.has_value());
   CHECK(hole.boundary().metrics.closed);
@@ -431,4 +432,38 @@ TEST_CASE("detect_holes_in_coordinates: the opening of a fully sampled torus is 
 
   options.method = Detection_method::feature;
   CHECK(detect_holes_in_coordinates(points, options).holes.empty());
+}
+
+TEST_CASE("detect_holes_in_coordinates: combined keeps the small holes the topology sees",
+          "[loops]")
+{
+  // Rims of 2.5-3 spacings are about as long as the loop-length rule's minimum: the boundary
+  // graph often leaves them open, the minimal 1-cycles do not.
+  const std::vector<test::Disc> holes = {{9, 9, 2.5}, {26, 10, 3}, {12, 26, 2.5}, {26, 26, 3}};
+  std::size_t seen_by_topology = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    CAPTURE(seed);
+    const Point_coordinates points = test::plane_with_holes(side, spacing, holes, seed);
+    const auto around = [&](const Detection& detection, const test::Disc& hole) {
+      return std::any_of(detection.holes.begin(), detection.holes.end(),
+                         [&](const Detected_hole& found) {
+                           return found.type != Loop_type::outer && !found.rimless &&
+                                  std::abs(test::winding_number(points, found.boundary().vertices,
+                                                                hole.x, hole.y)) == 1;
+                         });
+    };
+    Detection_options options;
+    options.method = Detection_method::topological;
+    const Detection topological = detect_holes_in_coordinates(points, options);
+    options.method = Detection_method::combined;
+    const Detection combined = detect_holes_in_coordinates(points, options);
+    for (const test::Disc& hole : holes) {
+      CAPTURE(hole.x, hole.y, hole.radius);
+      if (!around(topological, hole))
+        continue;
+      ++seen_by_topology;
+      CHECK(around(combined, hole));
+    }
+  }
+  CHECK(seen_by_topology >= 12);
 }

@@ -186,3 +186,32 @@ TEST_CASE("extract_loops: distinct loops once, acyclic starts skipped", "[loops]
                     std::invalid_argument);
   }
 }
+
+TEST_CASE("extract_open_chains: the longest path of each long enough component", "[loops]")
+{
+  // Component A: a path 0-1-...-9 with a short twig 4-20-21; component B: a star around 30
+  // (bushy: its longest path has 3 vertices); 40 isolated.
+  std::vector<Edge> edges;
+  for (Point_id p = 0; p < 9; ++p)
+    edges.emplace_back(p, p + 1);
+  edges.emplace_back(4, 20);
+  edges.emplace_back(20, 21);
+  for (Point_id p = 31; p < 39; ++p)
+    edges.emplace_back(30, p);
+  const Boundary_graph graph = make_graph(41, edges);
+
+  const std::vector<std::vector<Point_id>> chains = extract_open_chains(graph, 5);
+  REQUIRE(chains.size() == 1);
+  std::vector<Point_id> chain = chains[0];
+  if (chain.front() > chain.back())
+    std::reverse(chain.begin(), chain.end());
+  const std::vector<Point_id> path = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
+  CHECK(chain == path);
+
+  const std::vector<std::vector<Point_id>> all = extract_open_chains(graph, 3);
+  REQUIRE(all.size() == 2);
+  CHECK(all[1].size() == 3);
+  CHECK(all[1][1] == 30);
+  CHECK(extract_open_chains(graph, 11).empty());
+  CHECK(extract_open_chains(Boundary_graph(), 1).empty());
+}

@@ -142,6 +142,9 @@ std::string report_json(const Detect_report& report, const Detection& detection)
                    {"loop_length_factor", options.graph.loop_length_factor}};
   json["outer_occupancy"] = options.outer_occupancy;
   json["min_hole_radius_factor"] = options.min_hole_radius_factor;
+  json["rimless_min_radius_factor"] = options.rimless_min_radius_factor;
+  json["classification"] = {{"angle_degrees", options.classification.angle_degrees},
+                            {"chain_fraction", options.classification.chain_fraction}};
   json["reduction"] = to_string(options.reduction);
   json["threads"] = report.threads;
   json["normals"] = "estimated";
@@ -165,6 +168,17 @@ std::string report_json(const Detect_report& report, const Detection& detection)
     entry["index"] = i;
     entry["type"] = to_string(hole.type);
     entry["chosen"] = to_string(hole.chosen);
+    entry["rimless"] = hole.rimless;
+    const Hole_classification& c = hole.classification;
+    const auto chain_json = [](const Dot_chain& run, double fraction) {
+      return Json{{"first", run.first}, {"length", run.length}, {"fraction", fraction}};
+    };
+    entry["classification"] = {
+        {"type", to_string(c.type)},
+        {"hole_normal", c.hole_normal},
+        {"orthogonal_chain", chain_json(c.orthogonal, c.orthogonal_fraction)},
+        {"parallel_chain", chain_json(c.parallel, c.parallel_fraction)},
+        {"dots", c.dots}};
     add_boundary(entry, "minimal", hole.minimal);
     add_boundary(entry, "search", hole.search);
     add_boundary(entry, "constricted", hole.constricted);

@@ -48,21 +48,6 @@ const char* to_string(Boundary_kind kind)
   return "?";
 }
 
-const char* to_string(Loop_type type)
-{
-  switch (type) {
-  case Loop_type::surface:
-    return "surface";
-  case Loop_type::physical:
-    return "physical";
-  case Loop_type::outer:
-    return "outer";
-  case Loop_type::unknown:
-    return "unknown";
-  }
-  return "?";
-}
-
 const Hole_boundary& Detected_hole::boundary() const
 {
   switch (chosen) {
@@ -381,6 +366,9 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
     const Boundary_graph graph = build_boundary_graph(
         points, detection.criteria, detection.classification, epsilon, options.graph);
     detection.boundary_graph_edges = graph.edges().size();
+    detection.open_chains = extract_open_chains(
+        graph, static_cast<std::size_t>(
+                   std::ceil(options.open_chain_factor * double(graph.minimum_loop_edges()))));
 
     stages.start("loops");
     std::vector<std::vector<Point_id>> loops;
@@ -494,8 +482,15 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
     }
   }
 
-  for (Detected_hole& hole : holes)
+  if (!holes.empty())
+    stages.start("classification");
+  for (Detected_hole& hole : holes) {
     hole.chosen = choose(hole, options.boundary, detection.classification.is_boundary);
+    hole.classification =
+        classify_hole(points, detection.normals, hole.boundary().vertices, options.classification);
+    if (hole.type != Loop_type::outer)
+      hole.type = hole.classification.type;
+  }
   std::sort(holes.begin(), holes.end(), [](const Detected_hole& a, const Detected_hole& b) {
     const auto& va = a.boundary().vertices;
     const auto& vb = b.boundary().vertices;
@@ -514,6 +509,9 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
       for (Point_id p : holes[h].search->vertices)
         on_boundary[p] = 1;
   }
+  for (const std::vector<Point_id>& chain : detection.open_chains)
+    for (Point_id p : chain)
+      on_boundary[p] = 1;
   // The rim band: boundary points within two spacings of a loop vertex (a loop threads one row
   // of a rim that is often two points wide; farther boundary points are interior noise).
   {

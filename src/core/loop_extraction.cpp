@@ -170,4 +170,51 @@ std::vector<std::vector<Point_id>> extract_fundamental_loops(const Boundary_grap
   return loops;
 }
 
+std::vector<std::vector<Point_id>> extract_open_chains(const Boundary_graph& graph,
+                                                       std::size_t minimum_path_vertices)
+{
+  const std::size_t n = graph.number_of_points();
+  constexpr Point_id unseen = std::numeric_limits<Point_id>::max();
+  std::vector<Point_id> parent(n, unseen);
+  std::vector<char> done(n, 0);
+  std::vector<Point_id> queue;
+  // Breadth-first from `source` over its component: the last vertex reached is a farthest
+  // one; `parent` then leads back from it to `source`. Resets parent for the next search.
+  const auto farthest = [&](Point_id source, std::vector<Point_id>* path) {
+    queue.assign(1, source);
+    parent[source] = source;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+      for (Point_id y : graph.neighbors(queue[head]))
+        if (parent[y] == unseen) {
+          parent[y] = queue[head];
+          queue.push_back(y);
+        }
+    const Point_id last = queue.back();
+    if (path) {
+      path->clear();
+      for (Point_id x = last;; x = parent[x]) {
+        path->push_back(x);
+        if (parent[x] == x)
+          break;
+      }
+    }
+    for (Point_id x : queue) {
+      parent[x] = unseen;
+      done[x] = 1;
+    }
+    return last;
+  };
+  std::vector<std::vector<Point_id>> chains;
+  std::vector<Point_id> path;
+  for (std::size_t p = 0; p < n; ++p) {
+    if (done[p] || graph.degree(static_cast<Point_id>(p)) == 0)
+      continue;
+    const Point_id u = farthest(static_cast<Point_id>(p), nullptr);
+    farthest(u, &path);
+    if (path.size() >= minimum_path_vertices)
+      chains.push_back(path);
+  }
+  return chains;
+}
+
 } // namespace holes3d

@@ -6,6 +6,7 @@
 
 #include <holes3d/core/boundary_criteria.h>
 #include <holes3d/core/boundary_graph.h>
+#include <holes3d/core/hole_classification.h>
 #include <holes3d/core/loop_metrics.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/normals.h>
@@ -55,12 +56,8 @@ enum class Boundary_kind {
   constricted
 };
 
-/// What the loops are; this stage tells only outer borders from the rest.
-enum class Loop_type { surface, physical, outer, unknown };
-
 const char* to_string(Detection_method method);
 const char* to_string(Boundary_kind kind);
-const char* to_string(Loop_type type);
 
 /// Defaults differ from ALGORITHMS.md sections 0 and 4 where the data say so (doc/design.md,
 /// figures in doc/benchmarks.md): k = 24 (k = 12 leaves the criteria too noisy on random
@@ -75,6 +72,8 @@ struct Detection_options
   Detection_method method = Detection_method::combined;
   Boundary_kind boundary = Boundary_kind::tightest;
   Reduction reduction = Reduction::optimised;
+  /// Surface or physical from the dot array of each hole's reported boundary (section 7).
+  Classification_options classification;
   /// A loop is outer when its interior occupancy exceeds this (or the data lie inside it).
   double outer_occupancy = 0.5;
   /// Any other loop is a hole when its empty radius is at least this factor x the sampling
@@ -86,6 +85,10 @@ struct Detection_options
   /// sampled handle) when its empty radius is at least this many local spacings; narrower ones
   /// are gaps of the sampling that the features do not confirm.
   double rimless_min_radius_factor = 2;
+  /// A boundary-graph component that closes no loop still gives boundary points when its
+  /// longest path has at least this many times the loop-length rule's minimum of vertices
+  /// (a scan border broken on a grazing stretch); noise clusters are bushy, not long.
+  double open_chain_factor = 8;
   /// Called with the name of each stage as it starts (the library never prints).
   std::function<void(const std::string& stage)> progress;
 };
@@ -99,7 +102,10 @@ struct Hole_boundary
 
 struct Detected_hole
 {
+  /// `outer` for a border around data; otherwise the classification's type.
   Loop_type type = Loop_type::unknown;
+  /// The dot array and chains of the reported boundary (also computed for outer borders).
+  Hole_classification classification;
   /// The minimal 1-cycle and its constriction, when the topology sees the hole.
   std::optional<Hole_boundary> minimal;
   std::optional<Hole_boundary> constricted;
@@ -127,13 +133,15 @@ struct Detection
   std::vector<Boundary_criteria> criteria;
   Boundary_classification classification;
   std::size_t boundary_graph_edges = 0;
+  /// Open boundary chains (see open_chain_factor): boundary points, not loops.
+  std::vector<std::vector<Point_id>> open_chains;
   /// Breadth-first searches run by the loop extraction.
   std::size_t searches = 0;
   /// Holes and outer borders, in a deterministic order (by smallest vertex of the chosen loop).
   std::vector<Detected_hole> holes;
   /// The boundary points, ascending: every vertex of a reported boundary (rimless holes
-  /// excepted) and of its hole's search loop, and the rim band (boundary points within 2 spacings
-  /// of such a vertex).
+  /// excepted), of its hole's search loop and of the open chains, and the rim band (boundary points
+  /// within 2 spacings of such a vertex).
   std::vector<Point_id> boundary_points;
   /// Per point: the index in `holes` of the loop it is on, or -1.
   std::vector<std::int32_t> loop_of_point;

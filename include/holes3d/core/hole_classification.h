@@ -1,0 +1,75 @@
+// Surface or physical: the orthogonal and parallel chains of a loop's dot array
+// (ALGORITHMS.md section 7, thesis chapter 4, Algorithm 4-1).
+#ifndef HOLES3D_CORE_HOLE_CLASSIFICATION_H
+#define HOLES3D_CORE_HOLE_CLASSIFICATION_H
+
+#include <holes3d/core/normals.h>
+#include <holes3d/core/types.h>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace holes3d {
+
+/// What a loop is. `outer` comes from the loop stage (a border around data); classification
+/// gives `surface`, `physical` or `unknown`.
+enum class Loop_type { surface, physical, outer, unknown };
+
+const char* to_string(Loop_type type);
+
+struct Classification_options
+{
+  /// A loop point is orthogonal iff |n_h . n_i| < cos(90 - angle), parallel iff
+  /// |n_h . n_i| > cos(angle) (the thesis' 20 degrees).
+  double angle_degrees = 20;
+  /// The longest chain must hold at least this fraction of the loop's points (the thesis' 25 %).
+  double chain_fraction = 0.25;
+};
+
+/// A maximal run of consecutive loop points, cyclic: it may wrap past the last point.
+struct Dot_chain
+{
+  /// Index in loop order of its first point.
+  std::size_t first = 0;
+  std::size_t length = 0;
+};
+
+struct Hole_classification
+{
+  Loop_type type = Loop_type::unknown;
+  /// The unit normal of the least-squares plane of the loop's points.
+  std::array<double, 3> hole_normal{};
+  /// |n_h . n_i| per loop point, in loop order.
+  std::vector<double> dots;
+  /// The longest orthogonal and parallel chains, and the fractions of the loop they hold.
+  Dot_chain orthogonal;
+  Dot_chain parallel;
+  double orthogonal_fraction = 0;
+  double parallel_fraction = 0;
+};
+
+/// The longest cyclic run of true flags (the first such run on ties); the whole array when all
+/// are true, length 0 when none is. DIFFERENCE from Algorithm 4-1: the loop is cyclic, so a run
+/// that wraps past the last point joins the first.
+Dot_chain longest_cyclic_chain(const std::vector<bool>& flags);
+
+/// Physical iff the longest orthogonal chain holds at least chain_fraction of the points;
+/// otherwise surface iff the longest parallel chain does; otherwise unknown. hole_normal is
+/// left zero.
+/// \throws std::invalid_argument if a dot is not in [0, 1] or an option is out of range
+///         (angle in (0, 45], fraction in (0, 1]).
+Hole_classification classify_dot_array(const std::vector<double>& dots,
+                                       const Classification_options& options = {});
+
+/// The dot array of `loop` (point ids in loop order, at least 3) against the normal of its
+/// least-squares plane, with `normals` (one per point, any non-zero length), classified.
+/// \throws std::invalid_argument if the loop has fewer than 3 points, a vertex is not a point
+///         id, sizes differ or a normal is zero or not finite.
+Hole_classification classify_hole(const Point_coordinates& points, const Normal_vectors& normals,
+                                  const std::vector<Point_id>& loop,
+                                  const Classification_options& options = {});
+
+} // namespace holes3d
+
+#endif // HOLES3D_CORE_HOLE_CLASSIFICATION_H

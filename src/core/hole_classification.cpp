@@ -1,0 +1,120 @@
+// The dot array of a loop and its longest cyclic chains (thesis Algorithm 4-1, made cyclic).
+#include <holes3d/core/hole_classification.h>
+
+#include "plane_projection.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace holes3d {
+
+const char* to_string(Loop_type type)
+{
+  switch (type) {
+  case Loop_type::surface:
+    return "surface";
+  case Loop_type::physical:
+    return "physical";
+  case Loop_type::outer:
+    return "outer";
+  case Loop_type::unknown:
+    return "unknown";
+  }
+  return "?";
+}
+
+Dot_chain longest_cyclic_chain(const std::vector<bool>& flags)
+{
+  const std::size_t m = flags.size();
+  std::size_t first_false = 0;
+  while (first_false < m && flags[first_false])
+    ++first_false;
+  if (first_false == m)
+    return {0, m};
+  // Walk once around, starting after a false flag, so no run is cut by the array's end.
+  Dot_chain best;
+  std::size_t run_first = 0, run_length = 0;
+  for (std::size_t step = 1; step <= m; ++step) {
+    const std::size_t i = (first_false + step) % m;
+    if (flags[i]) {
+      if (run_length == 0)
+        run_first = i;
+      ++run_length;
+      continue;
+    }
+    if (run_length > best.length ||
+        (run_length == best.length && run_length > 0 && run_first < best.first))
+      best = {run_first, run_length};
+    run_length = 0;
+  }
+  return best;
+}
+
+Hole_classification classify_dot_array(const std::vector<double>& dots,
+                                       const Classification_options& options)
+{
+  if (!(options.angle_degrees > 0 && options.angle_degrees <= 45))
+    throw std::invalid_argument("classify_dot_array: angle_degrees must be in (0, 45], got " +
+                                std::to_string(options.angle_degrees));
+  if (!(options.chain_fraction > 0 && options.chain_fraction <= 1))
+    throw std::invalid_argument("classify_dot_array: chain_fraction must be in (0, 1], got " +
+                                std::to_string(options.chain_fraction));
+  constexpr double pi = 3.14159265358979323846;
+  const double angle = options.angle_degrees * pi / 180;
+  const double orthogonal_below = std::sin(angle); // cos(90 - angle)
+  const double parallel_above = std::cos(angle);
+  std::vector<bool> orthogonal(dots.size()), parallel(dots.size());
+  for (std::size_t i = 0; i < dots.size(); ++i) {
+    if (!(dots[i] >= 0 && dots[i] <= 1))
+      throw std::invalid_argument("classify_dot_array: dot " + std::to_string(i) + " is " +
+                                  std::to_string(dots[i]) + ", not in [0, 1]");
+    orthogonal[i] = dots[i] < orthogonal_below;
+    parallel[i] = dots[i] > parallel_above;
+  }
+  Hole_classification result;
+  result.dots = dots;
+  result.orthogonal = longest_cyclic_chain(orthogonal);
+  result.parallel = longest_cyclic_chain(parallel);
+  const double m = dots.empty() ? 1 : double(dots.size());
+  result.orthogonal_fraction = double(result.orthogonal.length) / m;
+  result.parallel_fraction = double(result.parallel.length) / m;
+  if (!dots.empty() && result.orthogonal_fraction >= options.chain_fraction)
+    result.type = Loop_type::physical;
+  else if (!dots.empty() && result.parallel_fraction >= options.chain_fraction)
+    result.type = Loop_type::surface;
+  return result;
+}
+
+Hole_classification classify_hole(const Point_coordinates& points, const Normal_vectors& normals,
+                                  const std::vector<Point_id>& loop,
+                                  const Classification_options& options)
+{
+  if (normals.size() != points.size())
+    throw std::invalid_argument("classify_hole: " + std::to_string(normals.size()) +
+                                " normals for " + std::to_string(points.size()) + " points");
+  if (loop.size() < 3)
+    throw std::invalid_argument("classify_hole: a loop needs 3 points, got " +
+                                std::to_string(loop.size()));
+  for (Point_id p : loop)
+    if (p >= points.size())
+      throw std::invalid_argument("classify_hole: loop vertex " + std::to_string(p) +
+                                  " is not a point id (" + std::to_string(points.size()) +
+                                  " points)");
+  const internal::Plane_frame frame = internal::fit_plane(points, loop);
+  std::vector<double> dots;
+  dots.reserve(loop.size());
+  for (Point_id p : loop) {
+    const std::array<double, 3>& n = normals[p];
+    const double length = std::sqrt(internal::dot(n, n));
+    if (!(length > 0) || !std::isfinite(length))
+      throw std::invalid_argument("classify_hole: the normal of point " + std::to_string(p) +
+                                  " is zero or not finite");
+    dots.push_back(std::min(1.0, std::abs(internal::dot(n, frame.normal)) / length));
+  }
+  Hole_classification result = classify_dot_array(dots, options);
+  result.hole_normal = frame.normal;
+  return result;
+}
+
+} // namespace holes3d
