@@ -48,18 +48,6 @@ const char* to_string(Boundary_kind kind)
   return "?";
 }
 
-const Hole_boundary& Detected_hole::boundary() const
-{
-  switch (chosen) {
-  case Boundary_kind::minimal:
-    return *minimal;
-  case Boundary_kind::constricted:
-    return *constricted;
-  default:
-    return *search;
-  }
-}
-
 namespace {
 
 constexpr std::int32_t no_loop = -1;
@@ -241,44 +229,61 @@ double fraction_near(const std::vector<Point_id>& cycle, const Neighborhood_grap
   return cycle.empty() ? 0 : double(near) / double(cycle.size());
 }
 
+/// The boundary `kind` of `hole`, or null when it has none (or kind is `tightest`).
+const Hole_boundary* boundary_of(const Detected_hole& hole, Boundary_kind kind)
+{
+  const std::optional<Hole_boundary>* boundary = kind == Boundary_kind::search    ? &hole.search
+                                                 : kind == Boundary_kind::minimal ? &hole.minimal
+                                                 : kind == Boundary_kind::constricted
+                                                     ? &hole.constricted
+                                                     : nullptr;
+  return boundary && *boundary ? &**boundary : nullptr;
+}
+
 /// The boundary `kind` when the hole has it; `tightest`: the shortest closed boundary with at
-/// least 90 % of its vertices boundary points (on the rim, not cutting through data), else the
-/// search loop, else the minimal one (it keeps every epsilon-step of the rim; the constricted
-/// one jumps along the long max-angle shortcuts).
+/// least 90 % of its vertices boundary points (on the rim, not cutting through data); if none
+/// is, the first closed one of search loop, minimal and constricted cycle (the minimal cycle
+/// keeps every epsilon-step of the rim; the constricted one jumps along the long max-angle
+/// shortcuts); if none is closed, the first of them the hole has.
 Boundary_kind choose(const Detected_hole& hole, Boundary_kind kind,
                      const std::vector<std::uint8_t>& is_boundary)
 {
-  const auto has = [&hole](Boundary_kind k) {
-    return k == Boundary_kind::search        ? hole.search.has_value()
-           : k == Boundary_kind::minimal     ? hole.minimal.has_value()
-           : k == Boundary_kind::constricted ? hole.constricted.has_value()
-                                             : false;
-  };
-  if (kind != Boundary_kind::tightest && has(kind))
+  if (kind != Boundary_kind::tightest && boundary_of(hole, kind))
     return kind;
-  const Boundary_kind order[] = {Boundary_kind::search, Boundary_kind::constricted,
-                                 Boundary_kind::minimal};
-  Boundary_kind best = hole.search ? Boundary_kind::search : Boundary_kind::minimal;
+  std::optional<Boundary_kind> best;
   double best_length = std::numeric_limits<double>::infinity();
-  for (Boundary_kind k : order) {
-    if (!has(k))
+  for (Boundary_kind k :
+       {Boundary_kind::search, Boundary_kind::constricted, Boundary_kind::minimal}) {
+    const Hole_boundary* boundary = boundary_of(hole, k);
+    if (!boundary || !boundary->metrics.closed)
       continue;
-    Detected_hole probe = hole;
-    probe.chosen = k;
-    const Hole_boundary& boundary = probe.boundary();
     std::size_t on_rim = 0;
-    for (Point_id p : boundary.vertices)
+    for (Point_id p : boundary->vertices)
       on_rim += is_boundary[p];
-    if (boundary.metrics.closed && 10 * on_rim >= 9 * boundary.vertices.size() &&
-        boundary.metrics.length < best_length) {
+    if (10 * on_rim >= 9 * boundary->vertices.size() && boundary->metrics.length < best_length) {
       best = k;
-      best_length = boundary.metrics.length;
+      best_length = boundary->metrics.length;
     }
   }
-  return best;
+  if (best)
+    return *best;
+  const Boundary_kind fallback[] = {Boundary_kind::search, Boundary_kind::minimal,
+                                    Boundary_kind::constricted};
+  for (Boundary_kind k : fallback)
+    if (boundary_of(hole, k) && boundary_of(hole, k)->metrics.closed)
+      return k;
+  for (Boundary_kind k : fallback)
+    if (boundary_of(hole, k))
+      return k;
+  return Boundary_kind::search;
 }
 
 } // namespace
+
+const Hole_boundary& Detected_hole::boundary() const
+{
+  return *boundary_of(*this, chosen);
+}
 
 Detection detect_holes_in_coordinates(const Point_coordinates& points,
                                       const Detection_options& options,
@@ -457,8 +462,9 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
         }
       }
       if (match != no_loop) {
+        // A class beside an outer border is a gap at the border, not the border.
         Detected_hole& hole = holes[static_cast<std::size_t>(match)];
-        if (!hole.minimal) {
+        if (!hole.minimal && hole.type != Loop_type::outer) {
           hole.minimal = measure(cycle.minimal);
           hole.constricted = measure(cycle.constricted);
         }
