@@ -45,15 +45,21 @@ TEST_CASE("longest_cyclic_chain: a run that wraps past the end joins the first",
 
 TEST_CASE("classify_dot_array: surface, unknown, thresholds and bad input", "[classification]")
 {
-  CHECK(classify_dot_array({0.99, 0.98, 0.97, 0.2, 0.99}).type == Loop_type::surface);
+  Classification_options thesis;
+  thesis.surface_rule = Surface_rule::parallel_chain;
+  CHECK(classify_dot_array({0.99, 0.98, 0.97, 0.2, 0.99}, thesis).type == Loop_type::surface);
   // A wrapped orthogonal chain of 2 in 8 (25 %) is physical; of 1 in 8 it is not.
   CHECK(classify_dot_array({0.1, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.2}).type == Loop_type::physical);
-  CHECK(classify_dot_array({0.1, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6}).type == Loop_type::unknown);
-  Classification_options strict;
+  // Neither chain: unknown for the thesis, surface by default (not physical).
+  CHECK(classify_dot_array({0.1, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6}, thesis).type ==
+        Loop_type::unknown);
+  CHECK(classify_dot_array({0.1, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6}).type == Loop_type::surface);
+  Classification_options strict = thesis;
   strict.chain_fraction = 0.5;
   CHECK(classify_dot_array({0.1, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.2}, strict).type ==
         Loop_type::unknown);
   CHECK(classify_dot_array({}).type == Loop_type::unknown);
+  CHECK(classify_dot_array({}, thesis).type == Loop_type::unknown);
   CHECK_THROWS_AS(classify_dot_array({0.5, 1.5}), std::invalid_argument);
   CHECK_THROWS_AS(classify_dot_array({0.5, std::nan("")}), std::invalid_argument);
   Classification_options bad;

@@ -387,7 +387,7 @@ TEST_CASE("detect_holes_in_coordinates: the one hole of a closed scan, which top
   CHECK(*combined.beta_1 == 0);
   REQUIRE(combined.holes.size() == 1);
   const Detected_hole& hole = combined.holes[0];
-  CHECK(hole.type == Loop_type::unknown);
+  CHECK(hole.type == Loop_type::surface);
   CHECK_FALSE(hole.minimal.has_value());
   REQUIRE(hole.search.has_value());
   CHECK(hole.boundary().metrics.closed);

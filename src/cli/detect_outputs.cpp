@@ -143,7 +143,8 @@ std::string report_json(const Detect_report& report, const Detection& detection)
   json["outer_occupancy"] = options.outer_occupancy;
   json["min_hole_radius_factor"] = options.min_hole_radius_factor;
   json["rimless_min_radius_factor"] = options.rimless_min_radius_factor;
-  json["classification"] = {{"angle_degrees", options.classification.angle_degrees},
+  json["classification"] = {{"surface_rule", to_string(options.classification.surface_rule)},
+                            {"angle_degrees", options.classification.angle_degrees},
                             {"chain_fraction", options.classification.chain_fraction}};
   json["reduction"] = to_string(options.reduction);
   json["threads"] = report.threads;

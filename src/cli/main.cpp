@@ -41,6 +41,7 @@ struct Raw_options
   std::string threshold;
   std::string method;
   std::string boundary;
+  std::string surface_rule;
   bool quiet = false;
 };
 
@@ -57,6 +58,8 @@ std::vector<std::string> names_of(const std::vector<Enum>& values)
 const std::vector<holes3d::Detection_method> methods = {holes3d::Detection_method::combined,
                                                         holes3d::Detection_method::feature,
                                                         holes3d::Detection_method::topological};
+const std::vector<holes3d::Surface_rule> surface_rules = {holes3d::Surface_rule::not_physical,
+                                                          holes3d::Surface_rule::parallel_chain};
 const std::vector<holes3d::Boundary_kind> boundary_kinds = {
     holes3d::Boundary_kind::tightest, holes3d::Boundary_kind::minimal,
     holes3d::Boundary_kind::search, holes3d::Boundary_kind::constricted};
@@ -171,6 +174,12 @@ int main_checked(int argc, char** argv)
                    "closed one on the rim), minimal (1-cycle), search (boundary-graph loop) or "
                    "constricted (default: tightest)")
       ->type_name("tightest|minimal|search|constricted");
+  detect
+      ->add_option("--surface-rule", raw.surface_rule,
+                   "Which holes are surface holes: not_physical (every hole without an "
+                   "orthogonal chain of 25 %) or parallel_chain (the thesis: a parallel chain "
+                   "of 25 %, else unknown) (default: not_physical)")
+      ->type_name("not_physical|parallel_chain");
   detect->footer(
       "Files in DIR, all replaced together at the end (a failed run leaves none):\n"
       "  boundary.txt  the boundary points: the loops and their rim band, one per line "
@@ -178,8 +187,7 @@ int main_checked(int argc, char** argv)
       "                input index, ascending)\n"
       "  loops.txt     one loop per line: 'TYPE i1 i2 ...' in loop order; TYPE outer (the "
       "border of\n"
-      "                the scan), surface, physical or unknown (neither chain of the dot "
-      "array holds 25 %)\n"
+      "                the scan), physical, surface or unknown (see --surface-rule)\n"
       "  report.json   every parameter used, beta0 beta1, counts, timings, and per loop its "
       "minimal,\n"
       "                search and constricted boundaries with their metrics and its "
@@ -223,6 +231,9 @@ int main_checked(int argc, char** argv)
       detection.method = parse_enum("--method", raw.method, methods);
     if (!raw.boundary.empty())
       detection.boundary = parse_enum("--boundary", raw.boundary, boundary_kinds);
+    if (!raw.surface_rule.empty())
+      detection.classification.surface_rule =
+          parse_enum("--surface-rule", raw.surface_rule, surface_rules);
   } else {
     options.command =
         cycles->parsed() ? holes3d::cli::Command::cycles : holes3d::cli::Command::betti;

@@ -24,6 +24,11 @@ const char* to_string(Loop_type type)
   return "?";
 }
 
+const char* to_string(Surface_rule rule)
+{
+  return rule == Surface_rule::parallel_chain ? "parallel_chain" : "not_physical";
+}
+
 Dot_chain longest_cyclic_chain(const std::vector<bool>& flags)
 {
   const std::size_t m = flags.size();
@@ -81,7 +86,8 @@ Hole_classification classify_dot_array(const std::vector<double>& dots,
   result.parallel_fraction = double(result.parallel.length) / m;
   if (!dots.empty() && result.orthogonal_fraction >= options.chain_fraction)
     result.type = Loop_type::physical;
-  else if (!dots.empty() && result.parallel_fraction >= options.chain_fraction)
+  else if (!dots.empty() && (options.surface_rule == Surface_rule::not_physical ||
+                             result.parallel_fraction >= options.chain_fraction))
     result.type = Loop_type::surface;
   return result;
 }

@@ -352,6 +352,8 @@ PY
 
 expect_error "detect: bad --method" "--method: must be one of combined, feature, topological; got 'best'" \
   detect "$good" --method best
+expect_error "detect: bad --surface-rule" "--surface-rule: must be one of not_physical, parallel_chain; got 'flat'" \
+  detect "$good" --surface-rule flat
 expect_error "detect: bad --boundary" "--boundary: must be one of tightest, minimal, search, constricted; got 'loose'" \
   detect "$good" --boundary loose
 expect_error "detect: --threshold above 1" "--threshold: must be between 0 and 1, got '1.5'" \
@@ -418,7 +420,7 @@ else
   if [ "$same" = yes ]; then pass "detect: --threads 1 writes the same files"; else fail "detect: --threads 1" "$same"; fi
 fi
 
-run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8
+run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain
 if [ "$rc" -ne 0 ]; then
   fail "detect: options" "exit code $rc: $(head -c 600 "$tmp/err")"
 else
@@ -429,6 +431,8 @@ want = {"method": "feature", "boundary": "search", "threshold": 0.25, "radius": 
         "default_radius": False, "beta0": None, "beta1": None}
 bad = {k: d.get(k) for k, v in want.items() if d.get(k) != v}
 bad.update({"chosen": h["chosen"] for h in d["holes"] if h["chosen"] != "search"})
+if d["classification"]["surface_rule"] != "parallel_chain":
+    bad["surface_rule"] = d["classification"]["surface_rule"]
 print("ok" if not bad else json.dumps(bad))
 PY
 )

@@ -18,8 +18,22 @@ enum class Loop_type { surface, physical, outer, unknown };
 
 const char* to_string(Loop_type type);
 
+/// What decides `surface`.
+enum class Surface_rule {
+  /// The thesis': a parallel chain of chain_fraction; neither chain long enough is unknown.
+  parallel_chain,
+  /// Every hole that is not physical (no orthogonal chain long enough): on a curved surface the
+  /// rim normals lean away from the hole's plane by more than the parallel angle, yet no part
+  /// of the rim is a wall (ALGORITHMS.md's definitions: physical iff a visible part of the rim
+  /// is orthogonal). Unknown only for an empty dot array.
+  not_physical
+};
+
+const char* to_string(Surface_rule rule);
+
 struct Classification_options
 {
+  Surface_rule surface_rule = Surface_rule::not_physical;
   /// A loop point is orthogonal iff |n_h . n_i| < cos(90 - angle), parallel iff
   /// |n_h . n_i| > cos(angle) (the thesis' 20 degrees).
   double angle_degrees = 20;
@@ -55,8 +69,7 @@ struct Hole_classification
 Dot_chain longest_cyclic_chain(const std::vector<bool>& flags);
 
 /// Physical iff the longest orthogonal chain holds at least chain_fraction of the points;
-/// otherwise surface iff the longest parallel chain does; otherwise unknown. hole_normal is
-/// left zero.
+/// otherwise surface by `surface_rule`; otherwise unknown. hole_normal is left zero.
 /// \throws std::invalid_argument if a dot is not in [0, 1] or an option is out of range
 ///         (angle in (0, 45], fraction in (0, 1]).
 Hole_classification classify_dot_array(const std::vector<double>& dots,
