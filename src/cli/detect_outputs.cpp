@@ -118,13 +118,7 @@ std::string loops_text(const Detection& detection)
 std::string report_json(const Detect_report& report, const Detection& detection)
 {
   const Detection_options& options = report.options;
-  Json json;
-  json["command"] = "detect";
-  json["cloud"] = report.cloud;
-  json["out"] = report.out;
-  json["points"] = report.points;
-  json["spacing"] = detection.scale.average_spacing;
-  json["radius"] = detection.scale.epsilon;
+  Json json = detect_json_head(report, detection);
   json["default_radius"] = options.neighborhood.epsilon == 0;
   json["radius_factor"] = options.neighborhood.epsilon_factor;
   json["k"] = detection.scale.k;
@@ -150,8 +144,8 @@ std::string report_json(const Detect_report& report, const Detection& detection)
   json["threads"] = report.threads;
   json["normals"] = "estimated";
   json["sampling_irregularity"] = detection.sampling_irregularity;
-  json["beta0"] = detection.beta_0 ? Json(*detection.beta_0) : Json(nullptr);
-  json["beta1"] = detection.beta_1 ? Json(*detection.beta_1) : Json(nullptr);
+  json["beta0"] = betti_json(detection.beta_0);
+  json["beta1"] = betti_json(detection.beta_1);
   json["counts"] = {{"graph_edges", detection.graph_edges},
                     {"classified_boundary_points", detection.classification.boundary_points.size()},
                     {"boundary_graph_edges", detection.boundary_graph_edges},

@@ -25,12 +25,24 @@ std::string betti_text(const std::optional<std::size_t>& betti)
   return betti ? std::to_string(*betti) : std::string("not computed");
 }
 
+} // namespace
+
 nlohmann::ordered_json betti_json(const std::optional<std::size_t>& betti)
 {
   return betti ? nlohmann::ordered_json(*betti) : nlohmann::ordered_json(nullptr);
 }
 
-} // namespace
+nlohmann::ordered_json detect_json_head(const Detect_report& report, const Detection& detection)
+{
+  nlohmann::ordered_json json;
+  json["command"] = "detect";
+  json["cloud"] = report.cloud;
+  json["out"] = report.out;
+  json["points"] = report.points;
+  json["spacing"] = detection.scale.average_spacing;
+  json["radius"] = detection.scale.epsilon;
+  return json;
+}
 
 std::array<std::size_t, 4> count_loop_types(const Detection& detection)
 {
@@ -84,13 +96,7 @@ std::string detect_json_line(const Detect_report& report, const Detection& detec
                              const Stage_seconds& seconds)
 {
   const std::array<std::size_t, 4> counts = count_loop_types(detection);
-  nlohmann::ordered_json json;
-  json["command"] = "detect";
-  json["cloud"] = report.cloud;
-  json["out"] = report.out;
-  json["points"] = report.points;
-  json["spacing"] = detection.scale.average_spacing;
-  json["radius"] = detection.scale.epsilon;
+  nlohmann::ordered_json json = detect_json_head(report, detection);
   json["k"] = detection.scale.k;
   json["beta0"] = betti_json(detection.beta_0);
   json["beta1"] = betti_json(detection.beta_1);

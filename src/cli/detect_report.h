@@ -7,8 +7,11 @@
 
 #include <holes3d/core/hole_detection.h>
 
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 
 namespace holes3d::cli {
@@ -31,6 +34,13 @@ struct Detect_report
   /// read, estimate, then the pipeline's stages; "total" (before the files are written) last.
   Stage_seconds seconds;
 };
+
+/// The keys report.json and the JSON line begin with: command, cloud, out, points, spacing,
+/// radius.
+nlohmann::ordered_json detect_json_head(const Detect_report& report, const Detection& detection);
+
+/// A Betti number, or null when the method did not compute it.
+nlohmann::ordered_json betti_json(const std::optional<std::size_t>& betti);
 
 /// Loops per Loop_type, indexed by the enum value.
 std::array<std::size_t, 4> count_loop_types(const Detection& detection);

@@ -1,6 +1,7 @@
 #include <holes3d/core/boundary_criteria.h>
 
 #include "parallel_for.h"
+#include "vector_3.h"
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -16,18 +17,14 @@ namespace holes3d {
 
 namespace {
 
-using Vector_3 = std::array<double, 3>;
+using internal::dot;
+using internal::Vector_3;
 
 constexpr double pi = 3.14159265358979323846;
 // A neighbour whose projection is shorter than this fraction of r_p has no direction around p.
 constexpr double direction_tolerance = 1e-9;
 // A weighted covariance whose trace is below this fraction of r_p^2 is rounding noise.
 constexpr double extent_tolerance = 1e-20;
-
-double dot(const Vector_3& a, const Vector_3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 
 Vector_3 difference(const Vector_3& a, const Vector_3& b)
 {

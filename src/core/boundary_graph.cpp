@@ -9,6 +9,7 @@
 #include <holes3d/core/boundary_graph.h>
 
 #include "disjoint_sets.h"
+#include "vector_3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,11 +23,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-double distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
+using internal::distance;
 
 using internal::Disjoint_sets;
 

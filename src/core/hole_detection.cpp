@@ -10,6 +10,7 @@
 #include <holes3d/core/topological_boundary.h>
 
 #include "disjoint_sets.h"
+#include "vector_3.h"
 
 #include <algorithm>
 #include <chrono>
@@ -91,12 +92,6 @@ void check_unit_interval(double value, const char* name)
                                 std::to_string(value));
 }
 
-double distance_between(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                   (a[2] - b[2]) * (a[2] - b[2]));
-}
-
 /// The coefficient of variation of the nearest-neighbour distances.
 double sampling_irregularity(const Point_coordinates& points, const Neighborhood_graph& graph)
 {
@@ -105,11 +100,7 @@ double sampling_irregularity(const Point_coordinates& points, const Neighborhood
   for (std::size_t p = 0; p < points.size(); ++p) {
     double nearest = std::numeric_limits<double>::infinity();
     for (Point_id q : graph.neighbors(static_cast<Point_id>(p))) {
-      const auto& a = points[p];
-      const auto& b = points[q];
-      nearest = std::min(nearest,
-                         std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                                   (a[2] - b[2]) * (a[2] - b[2])));
+      nearest = std::min(nearest, internal::distance(points[p], points[q]));
     }
     if (std::isfinite(nearest)) {
       sum += nearest;
@@ -171,10 +162,7 @@ std::vector<Point_id> rotate_to_shortest_closing_step(std::vector<Point_id> loop
   std::size_t best = 0;
   double shortest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < m; ++i) {
-    const auto& a = points[loop[i]];
-    const auto& b = points[loop[(i + 1) % m]];
-    const double d = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                     (a[2] - b[2]) * (a[2] - b[2]);
+    const double d = internal::squared_distance(points[loop[i]], points[loop[(i + 1) % m]]);
     if (d < shortest) {
       shortest = d;
       best = (i + 1) % m;
@@ -185,17 +173,20 @@ std::vector<Point_id> rotate_to_shortest_closing_step(std::vector<Point_id> loop
 }
 
 /// Loops that share at least half the vertices of the smaller are one boundary.
-std::vector<std::size_t> group_overlapping(const std::vector<std::vector<Point_id>>& loops,
+std::vector<std::size_t> group_overlapping(const std::vector<Hole_boundary>& boundaries,
                                            std::size_t n)
 {
-  internal::Disjoint_sets groups(loops.size());
+  const auto loops = [&boundaries](std::size_t i) -> const std::vector<Point_id>& {
+    return boundaries[i].vertices;
+  };
+  internal::Disjoint_sets groups(boundaries.size());
   std::vector<std::vector<std::uint32_t>> loops_at(n);
-  for (std::size_t i = 0; i < loops.size(); ++i)
-    for (Point_id p : loops[i])
+  for (std::size_t i = 0; i < boundaries.size(); ++i)
+    for (Point_id p : loops(i))
       loops_at[p].push_back(static_cast<std::uint32_t>(i));
-  for (std::size_t i = 0; i < loops.size(); ++i) {
+  for (std::size_t i = 0; i < boundaries.size(); ++i) {
     std::vector<std::uint32_t> shared;
-    for (Point_id p : loops[i])
+    for (Point_id p : loops(i))
       for (std::uint32_t j : loops_at[p])
         if (j > i)
           shared.push_back(j);
@@ -204,13 +195,13 @@ std::vector<std::size_t> group_overlapping(const std::vector<std::vector<Point_i
       std::size_t b = a;
       while (b < shared.size() && shared[b] == shared[a])
         ++b;
-      if (2 * (b - a) >= std::min(loops[i].size(), loops[shared[a]].size()))
+      if (2 * (b - a) >= std::min(loops(i).size(), loops(shared[a]).size()))
         groups.unite(i, shared[a]);
       a = b;
     }
   }
-  std::vector<std::size_t> group(loops.size());
-  for (std::size_t i = 0; i < loops.size(); ++i)
+  std::vector<std::size_t> group(boundaries.size());
+  for (std::size_t i = 0; i < boundaries.size(); ++i)
     group[i] = groups.find(i);
   return group;
 }
@@ -246,7 +237,7 @@ const Hole_boundary* boundary_of(const Detected_hole& hole, Boundary_kind kind)
 /// keeps every epsilon-step of the rim; the constricted one jumps along the long max-angle
 /// shortcuts); if none is closed, the first of them the hole has.
 Boundary_kind choose(const Detected_hole& hole, Boundary_kind kind,
-                     const std::vector<std::uint8_t>& is_boundary)
+                     const Boundary_classification& classification)
 {
   if (kind != Boundary_kind::tightest && boundary_of(hole, kind))
     return kind;
@@ -257,9 +248,7 @@ Boundary_kind choose(const Detected_hole& hole, Boundary_kind kind,
     const Hole_boundary* boundary = boundary_of(hole, k);
     if (!boundary || !boundary->metrics.closed)
       continue;
-    std::size_t on_rim = 0;
-    for (Point_id p : boundary->vertices)
-      on_rim += is_boundary[p];
+    const std::size_t on_rim = count_boundary_points(boundary->vertices, classification);
     if (10 * on_rim >= 9 * boundary->vertices.size() && boundary->metrics.length < best_length) {
       best = k;
       best_length = boundary->metrics.length;
@@ -415,10 +404,7 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
       measured.push_back(std::move(boundary));
       verdicts.push_back(verdict);
     }
-    std::vector<std::vector<Point_id>> kept;
-    for (const Hole_boundary& boundary : measured)
-      kept.push_back(boundary.vertices);
-    const std::vector<std::size_t> group = group_overlapping(kept, n);
+    const std::vector<std::size_t> group = group_overlapping(measured, n);
     // One hole per group: the closed loop around the widest gap (of outer borders: the largest
     // area), so a loop cutting across part of the rim never stands for the hole.
     std::vector<std::size_t> best(measured.size(), measured.size());
@@ -491,7 +477,7 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
   if (!holes.empty())
     stages.start("classification");
   for (Detected_hole& hole : holes) {
-    hole.chosen = choose(hole, options.boundary, detection.classification.is_boundary);
+    hole.chosen = choose(hole, options.boundary, detection.classification);
     hole.classification =
         classify_hole(points, detection.normals, hole.boundary().vertices, options.classification);
     if (hole.type != Loop_type::outer)
@@ -526,7 +512,7 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
       if (on_boundary[p])
         for (Point_id q : neighborhood.graph.neighbors(static_cast<Point_id>(p)))
           if (detection.classification.is_boundary[q] &&
-              distance_between(points[p], points[q]) <= 2 * spacing)
+              internal::distance(points[p], points[q]) <= 2 * spacing)
             band[q] = 1;
     on_boundary = band;
   }

@@ -1,6 +1,7 @@
 #include <holes3d/core/neighborhood_graph.h>
 
 #include "parallel_for.h"
+#include "vector_3.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Fuzzy_sphere.h>
@@ -46,11 +47,7 @@ using Fuzzy_sphere = CGAL::Fuzzy_sphere<Traits>;
 // averages over for its default of 6 neighbours.
 constexpr std::size_t spacing_neighbors = 6;
 
-double squared_distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return dx * dx + dy * dy + dz * dz;
-}
+using internal::squared_distance;
 
 void check_options(const Point_coordinates& points, const Neighborhood_options& options)
 {

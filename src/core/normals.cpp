@@ -1,6 +1,7 @@
 #include <holes3d/core/normals.h>
 
 #include "parallel_for.h"
+#include "vector_3.h"
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -14,12 +15,8 @@ namespace holes3d {
 
 namespace {
 
-using Vector_3 = std::array<double, 3>;
-
-Vector_3 cross(const Vector_3& a, const Vector_3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
+using internal::cross;
+using internal::Vector_3;
 
 double norm(const Vector_3& a)
 {

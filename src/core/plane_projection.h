@@ -6,6 +6,8 @@
 
 #include <holes3d/core/types.h>
 
+#include "vector_3.h"
+
 #include <CGAL/Eigen_diagonalize_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/linear_least_squares_fitting_3.h>
@@ -21,30 +23,6 @@ namespace holes3d::internal {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point_2 = Kernel::Point_2;
 using Point_3 = Kernel::Point_3;
-using Vector_3 = std::array<double, 3>;
-
-inline double dot(const Vector_3& a, const Vector_3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-inline Vector_3 cross(const Vector_3& a, const Vector_3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-inline double distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-inline Vector_3 normalized(const Vector_3& a)
-{
-  const double length = std::sqrt(dot(a, a));
-  return {a[0] / length, a[1] / length, a[2] / length};
-}
-
 /// The least-squares plane of a point set with an orthonormal frame (e1, e2, normal).
 struct Plane_frame
 {
