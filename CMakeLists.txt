@@ -11,8 +11,10 @@ endif()
 option(HOLES3D_BUILD_TESTS "Build the test suite" ON)
 option(HOLES3D_BUILD_EXAMPLES "Build the examples" ON)
 option(HOLES3D_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+option(HOLES3D_BUILD_PEERS "Build the PCL boundary estimator benchmarks/quality compares with" OFF)
 option(HOLES3D_WERROR "Treat warnings in holes3d's own code as errors" OFF)
 option(HOLES3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HOLES3D_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 # CGAL is header-only; it adds -frounding-math itself. TBB gives the parallel paths.
 find_package(CGAL 5.5 REQUIRED)
@@ -53,6 +55,8 @@ add_library(holes3d
   src/core/loop_metrics.cpp
   src/core/hole_classification.cpp
   src/core/hole_detection.cpp
+  src/core/evaluation.cpp
+  src/core/synthetic_scenes.cpp
 )
 add_library(holes3d::holes3d ALIAS holes3d)
 target_include_directories(holes3d PUBLIC
@@ -73,6 +77,12 @@ if(HOLES3D_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeL
 endif()
 if(HOLES3D_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(HOLES3D_BUILD_PEERS)
+  add_subdirectory(benchmarks/peers)
+endif()
+if(HOLES3D_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # Installed CMake package: find_package(holes3d) gives holes3d::holes3d.

@@ -20,3 +20,26 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
   add_subdirectory(install)
 endif()
+
+# holes3d evaluate: bad inputs, a hand-made scene and reference meshes (inputs made by the driver).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME evaluate_command
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/eval/evaluate_cli.py
+                 $<TARGET_FILE:holes3d_cli>)
+set_tests_properties(evaluate_command PROPERTIES TIMEOUT 300)
+
+# holes3d evaluate against the holebench scorer, on the shared scenes when they are there. Under
+# the sanitizers detect is ~10x slower: two small scenes (one with an axis-only hole) only.
+set(HOLES3D_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
+find_program(HOLES3D_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(EXISTS ${HOLES3D_SHARED_DIR}/data AND EXISTS ${HOLES3D_SHARED_DIR}/eval/score.py
+   AND HOLES3D_SYSTEM_PYTHON)
+  if(HOLES3D_SANITIZE)
+    set(HOLES3D_AGREEMENT_SCENES --scenes d09_pipe,d10_mug)
+  endif()
+  add_test(NAME evaluate_agrees_with_score_py
+           COMMAND ${HOLES3D_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval/evaluate_agreement.py
+                   $<TARGET_FILE:holes3d_cli> ${HOLES3D_SHARED_DIR}/data
+                   ${HOLES3D_SHARED_DIR}/eval/score.py ${HOLES3D_AGREEMENT_SCENES})
+  set_tests_properties(evaluate_agrees_with_score_py PROPERTIES TIMEOUT 900)
+endif()

@@ -417,6 +417,10 @@ TEST_CASE("detect_holes_in_coordinates: the opening of a fully sampled torus is 
   const Detection combined = detect_holes_in_coordinates(points, options);
   check_bookkeeping(combined, points);
   CHECK(combined.boundary_graph_edges == 0); // no boundary points, no rim
+  // Two classes: around the opening, and around the tube, whose loop's projected interior is
+  // full of the tube's own points (section 6): a handle loop, not a hole.
+  REQUIRE(combined.beta_1);
+  CHECK(*combined.beta_1 == 2);
   REQUIRE(combined.holes.size() == 1);
   const Detected_hole& hole = combined.holes[0];
   CHECK(hole.rimless);

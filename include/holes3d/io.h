@@ -2,8 +2,10 @@
 #ifndef HOLES3D_IO_H
 #define HOLES3D_IO_H
 
+#include <holes3d/core/normals.h>
 #include <holes3d/core/types.h>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,6 +43,22 @@ const std::vector<std::string>& supported_point_extensions();
 ///         extension is unknown, the content is malformed or truncated, a coordinate is NaN or
 ///         infinite, there are no points, or more than 2^32 - 1 of them.
 Point_coordinates read_points(const std::string& path);
+
+/// Point positions, and the normals when the file holds them (one per point, as written: not
+/// normalised, not oriented).
+struct Point_cloud
+{
+  Point_coordinates points;
+  std::optional<Normal_vectors> normals;
+};
+
+/// As read_points, and the normals the file gives: the PLY vertex properties nx, ny, nz (float
+/// or double), the last three columns of a 6-column XYZ file, the normals of a NOFF / CNOFF
+/// file; none otherwise.
+/// \throws Input_error as read_points does, and if a PLY vertex element has some but not all of
+///         nx, ny, nz or an integer one, an XYZ file mixes 3- and 6-column lines, or a normal is
+///         zero, NaN or infinite (naming the point).
+Point_cloud read_point_cloud(const std::string& path);
 
 } // namespace holes3d
 

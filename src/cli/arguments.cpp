@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <system_error>
+#include <utility>
 
 namespace holes3d::cli {
 
@@ -40,6 +41,35 @@ double parse_positive_number(const std::string& option, const std::string& text)
   if (!(value > 0))
     throw Usage_error(option + ": must be positive, got " + quoted(text));
   return value;
+}
+
+double parse_byte_count(const std::string& option, const std::string& text)
+{
+  static const std::pair<char, double> units[] = {
+      {'k', 1e3}, {'K', 1e3}, {'M', 1e6}, {'G', 1e9}, {'T', 1e12}};
+  std::string number = text;
+  if (number.size() > 1 && number.back() == 'B')
+    number.pop_back();
+  double unit = 1;
+  for (const auto& [suffix, factor] : units)
+    if (number.size() > 1 && number.back() == suffix) {
+      number.pop_back();
+      unit = factor;
+      break;
+    }
+  const auto refuse = [&] {
+    return Usage_error(option + ": expected a positive number of bytes such as 8G, 500M or 2e9, " +
+                       "got " + quoted(text));
+  };
+  double bytes = 0;
+  try {
+    bytes = parse_positive_number(option, number) * unit;
+  } catch (const Usage_error&) {
+    throw refuse();
+  }
+  if (!std::isfinite(bytes))
+    throw refuse();
+  return bytes;
 }
 
 double parse_fraction(const std::string& option, const std::string& text)

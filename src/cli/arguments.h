@@ -26,6 +26,11 @@ double parse_positive_number(const std::string& option, const std::string& text)
 /// \throws Usage_error naming `option`.
 std::size_t parse_positive_integer(const std::string& option, const std::string& text);
 
+/// A positive number of bytes, with an optional decimal suffix k, M, G or T (x 1e3, 1e6, 1e9,
+/// 1e12; "B" after it allowed): "8G", "500MB", "2e9".
+/// \throws Usage_error naming `option`.
+double parse_byte_count(const std::string& option, const std::string& text);
+
 /// A finite number in [0, 1].
 /// \throws Usage_error naming `option`.
 double parse_fraction(const std::string& option, const std::string& text);

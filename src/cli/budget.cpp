@@ -26,8 +26,15 @@ std::string count(double value)
 
 std::string bytes_text(double bytes)
 {
-  return number(bytes / 1e9) + " GB";
+  if (bytes >= 1e9)
+    return number(bytes / 1e9) + " GB";
+  if (bytes >= 1e6)
+    return number(bytes / 1e6) + " MB";
+  return number(bytes / 1e3) + " kB";
 }
+
+// Set once from the command line, before any budget is asked for.
+double max_memory = 0;
 
 // Two significant digits, rounded down: a suggested radius must stay within the budget.
 std::string radius_below(double radius)
@@ -40,6 +47,12 @@ std::string radius_below(double radius)
 
 Budget default_budget()
 {
+  if (max_memory > 0) {
+    Budget budget;
+    budget.bytes = max_memory;
+    budget.bytes_given = true;
+    return budget;
+  }
   const long pages = ::sysconf(_SC_PHYS_PAGES);
   const long page_size = ::sysconf(_SC_PAGE_SIZE);
   Budget budget;
@@ -47,6 +60,11 @@ Budget default_budget()
                      ? 0.5 * static_cast<double>(pages) * static_cast<double>(page_size)
                      : 4e9;
   return budget;
+}
+
+void set_max_memory(double bytes)
+{
+  max_memory = bytes;
 }
 
 double estimated_bytes(double points, const Size_estimate& estimate)
@@ -75,7 +93,9 @@ void check_budget(const Graph_sampler& sampler, double points, double radius, bo
       bytes > budget.bytes
           ? "would need about " + bytes_text(bytes) + " for an estimated " +
                 number(estimate.graph_edges) + " edges, more than the memory budget of " +
-                bytes_text(budget.bytes) + " (half the physical memory)"
+                bytes_text(budget.bytes) +
+                (budget.bytes_given ? " (--max-memory)"
+                                    : " (half the physical memory; see --max-memory)")
           : "would put about " + count(rms_degree(estimate)) +
                 " points in each neighbourhood (estimated root mean square; the limit is " +
                 count(budget.degree) + "): not a local scale, and the triangle work (" +
@@ -90,10 +110,14 @@ void check_budget(const Graph_sampler& sampler, double points, double radius, bo
                                : "--radius " + number(radius);
   const double fitting = sampler.largest_radius(radius, fits);
   std::string advice = "; pass a smaller --radius";
+  // A default radius over a memory budget the user set is no sign of outliers.
+  const std::string why = !is_default
+                              ? " (the default would be about " + number(default_radius()) + ")"
+                          : !budget.bytes_given ? " (far outliers inflate the average spacing)"
+                                                : "";
   if (fitting > 0)
-    advice = "; a --radius up to about " + radius_below(fitting) + " fits" +
-             (is_default ? std::string(" (far outliers inflate the average spacing)")
-                         : " (the default would be about " + number(default_radius()) + ")");
+    // Strictly inside the fitting bin: its end belongs to the next bin.
+    advice = "; a --radius up to about " + radius_below(fitting * 0.999) + " fits" + why;
   throw Usage_error(what + " " + problem + advice);
 }
 

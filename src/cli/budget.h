@@ -1,5 +1,6 @@
 // How much memory and work a run may take, and the check against a sampled size estimate.
-// Two limits: the estimated peak memory must fit in half the physical memory, and the radius
+// Two limits: the estimated peak memory must fit in the memory budget (half the physical memory
+// unless --max-memory says otherwise), and the radius
 // must stay a local scale: a root-mean-square Rips degree above 1000 (about 18 spacings on a
 // surface) is refused unless the whole run is small anyway (at most 1e9 wedges, seconds).
 // Triangle work grows with the squared degree (~1e8 wedges/s here), so a radius that spans
@@ -17,15 +18,21 @@ namespace holes3d::cli {
 
 struct Budget
 {
-  /// Half the physical memory.
+  /// Half the physical memory, or the --max-memory limit.
   double bytes = 0;
+  /// Whether `bytes` is the user's --max-memory (for the message).
+  bool bytes_given = false;
   /// Root-mean-square Rips degree allowed beyond free_wedges.
   double degree = 1000;
   /// Triangle-enumeration work (wedges) allowed whatever the degree.
   double free_wedges = 1e9;
 };
 
+/// The process's budget: half the physical memory, or the last set_max_memory.
 Budget default_budget();
+
+/// --max-memory: the memory budget of every later default_budget(), in bytes (> 0).
+void set_max_memory(double bytes);
 
 /// Estimated peak memory of a run with that many points and edges.
 double estimated_bytes(double points, const Size_estimate& estimate);

@@ -5,6 +5,7 @@
 
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/types.h>
+#include <holes3d/io.h>
 
 #include <string>
 
@@ -14,10 +15,15 @@ namespace holes3d::cli {
 /// \throws holes3d::Input_error
 Point_coordinates read_cloud(const std::string& path);
 
+/// read_point_cloud (the normals too, when the file has some), and at least 3 points.
+/// \throws holes3d::Input_error
+Point_cloud read_cloud_with_normals(const std::string& path);
+
 /// Checks the graph of `options` (epsilon 0: epsilon_factor x the exact average spacing)
-/// against the memory and locality budget.
+/// against the memory and locality budget, and refuses a radius within which most points have
+/// no neighbour; warns (stderr) when the radius joins every pair of points.
 /// \throws holes3d::Input_error if the default radius is 0 (coincident points), Usage_error if
-///         the budget is exceeded.
+///         the budget is exceeded or the radius is that small.
 void check_graph_size(const Point_coordinates& points, const std::string& path,
                       const Neighborhood_options& options, Execution execution);
 

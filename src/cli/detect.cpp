@@ -55,7 +55,11 @@ void run_detect(const Detect_options& options)
       report.out, {boundary_file_name, loops_file_name, report_file_name, points_file_name});
 
   stages.begin("read", "reading " + options.cloud);
-  const Point_coordinates points = read_cloud(options.cloud);
+  Point_cloud cloud = read_cloud_with_normals(options.cloud);
+  const Point_coordinates points = std::move(cloud.points);
+  if (!options.file_normals)
+    cloud.normals.reset();
+  report.file_normals = cloud.normals.has_value();
   stages.end();
   report.points = points.size();
 
@@ -65,8 +69,8 @@ void run_detect(const Detect_options& options)
 
   Detection_options detection_options = options.detection;
   detection_options.progress = [&stages](const std::string& stage) { stages.show(stage); };
-  const Detection detection =
-      detect_holes_in_coordinates(points, detection_options, nullptr, execution);
+  const Detection detection = detect_holes_in_coordinates(
+      points, detection_options, cloud.normals ? &*cloud.normals : nullptr, execution);
   seconds.insert(seconds.end(), detection.seconds.begin(), detection.seconds.end());
   // report.json gets the total up to here; the terminal output adds the writing.
   report.seconds = seconds;

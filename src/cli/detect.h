@@ -17,6 +17,8 @@ struct Detect_options
   /// The pipeline's options (neighborhood.epsilon 0: the default radius). progress is set by
   /// run_detect.
   Detection_options detection;
+  /// Use the normals of the cloud's file when it has some (else estimate them).
+  bool file_normals = true;
   /// 0: all cores.
   std::size_t threads = 0;
   bool quiet = false;

@@ -140,9 +140,10 @@ std::string report_json(const Detect_report& report, const Detection& detection)
   json["classification"] = {{"surface_rule", to_string(options.classification.surface_rule)},
                             {"angle_degrees", options.classification.angle_degrees},
                             {"chain_fraction", options.classification.chain_fraction}};
+  json["hole_plane"] = to_string(options.hole_plane);
   json["reduction"] = to_string(options.reduction);
   json["threads"] = report.threads;
-  json["normals"] = "estimated";
+  json["normals"] = report.file_normals ? "file" : "estimated";
   json["sampling_irregularity"] = detection.sampling_irregularity;
   json["beta0"] = betti_json(detection.beta_0);
   json["beta1"] = betti_json(detection.beta_1);
@@ -180,6 +181,7 @@ std::string report_json(const Detect_report& report, const Detection& detection)
     holes.push_back(std::move(entry));
   }
   json["holes"] = std::move(holes);
+  json["warnings"] = detection.warnings;
   return json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 

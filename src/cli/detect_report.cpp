@@ -74,6 +74,8 @@ std::string detect_summary_text(const Detect_report& report, const Detection& de
                : std::string(" (--radius)"))
        << "\n"
        << "  k                 " << detection.scale.k << "\n"
+       << "  normals           " << (report.file_normals ? "from the file" : "estimated (PCA)")
+       << "\n"
        << "  threshold         " << format("%g", report.options.threshold) << "\n"
        << "  method            " << to_string(report.options.method) << ", boundary "
        << to_string(report.options.boundary) << "\n"
@@ -89,6 +91,8 @@ std::string detect_summary_text(const Detect_report& report, const Detection& de
     text << (i == 0 ? " " : ", ") << seconds[i].first << " " << format("%.3f", seconds[i].second)
          << " s";
   text << "\n";
+  for (const std::string& warning : detection.warnings)
+    text << "  warning           " << warning << "\n";
   return text.str();
 }
 
@@ -107,6 +111,7 @@ std::string detect_json_line(const Detect_report& report, const Detection& detec
     types[to_string(type)] = counts[static_cast<std::size_t>(type)];
   json["loop_types"] = std::move(types);
   json["boundary_points"] = detection.boundary_points.size();
+  json["warnings"] = detection.warnings.size();
   nlohmann::ordered_json timing = nlohmann::ordered_json::object();
   for (const auto& [stage, duration] : seconds)
     timing[stage] = duration;

@@ -31,6 +31,8 @@ struct Detect_report
   /// The options passed to the pipeline (radius 0 when it is the default).
   Detection_options options;
   std::size_t threads = 1;
+  /// Whether the normals came from the cloud's file (else they were estimated).
+  bool file_normals = false;
   /// read, estimate, then the pipeline's stages; "total" (before the files are written) last.
   Stage_seconds seconds;
 };

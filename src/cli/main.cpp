@@ -1,7 +1,11 @@
 // holes3d: the command-line tool. Exit codes: 0 success, 2 bad input or parameters, 1 internal
 // error.
 #include "arguments.h"
+#include "budget.h"
 #include "detect.h"
+#include "evaluate_command.h"
+#include "generate.h"
+#include "interruption.h"
 #include "run.h"
 
 #include <holes3d/io.h>
@@ -37,11 +41,14 @@ struct Raw_options
   std::string radius;
   std::string k;
   std::string threads;
+  std::string max_memory;
   std::string out;
   std::string threshold;
   std::string method;
   std::string boundary;
   std::string surface_rule;
+  std::string hole_plane;
+  bool estimate_normals = false;
   bool quiet = false;
 };
 
@@ -60,6 +67,8 @@ const std::vector<holes3d::Detection_method> methods = {holes3d::Detection_metho
                                                         holes3d::Detection_method::topological};
 const std::vector<holes3d::Surface_rule> surface_rules = {holes3d::Surface_rule::not_physical,
                                                           holes3d::Surface_rule::parallel_chain};
+const std::vector<holes3d::Hole_plane> hole_planes = {holes3d::Hole_plane::opening,
+                                                      holes3d::Hole_plane::boundary};
 const std::vector<holes3d::Boundary_kind> boundary_kinds = {
     holes3d::Boundary_kind::tightest, holes3d::Boundary_kind::minimal,
     holes3d::Boundary_kind::search, holes3d::Boundary_kind::constricted};
@@ -91,8 +100,8 @@ void add_common_options(CLI::App& command, Raw_options& raw, std::size_t default
           "-r,--radius", raw.radius,
           "Rips radius epsilon, in the cloud's units (default: 2.5 x the average "
           "spacing, CGAL's compute_average_spacing over 6 neighbours). Refused when the graph "
-          "would not fit in half the memory or would not be local (over 1000 points per "
-          "neighbourhood)")
+          "would not fit in the memory budget (--max-memory) or would not be local (over 1000 "
+          "points per neighbourhood)")
       ->type_name("R");
   command
       .add_option("-k,--k", raw.k,
@@ -104,6 +113,12 @@ void add_common_options(CLI::App& command, Raw_options& raw, std::size_t default
                   "Worker threads; 1 runs sequentially (default: all cores). Results do not "
                   "depend on it")
       ->type_name("N");
+  command
+      .add_option("--max-memory", raw.max_memory,
+                  "Memory budget in bytes, suffix k, M, G or T allowed (decimal): a radius or k "
+                  "whose estimated graph and complex exceed it is refused before any work, with "
+                  "a radius that fits (default: half the physical memory)")
+      ->type_name("BYTES");
   command.add_flag("-q,--quiet", raw.quiet, "No summary on stderr (the JSON line stays)");
 }
 
@@ -180,6 +195,15 @@ int main_checked(int argc, char** argv)
                    "orthogonal chain of 25 %) or parallel_chain (the thesis: a parallel chain "
                    "of 25 %, else unknown) (default: not_physical)")
       ->type_name("not_physical|parallel_chain");
+  detect
+      ->add_option("--hole-plane", raw.hole_plane,
+                   "Whose least-squares plane is a hole's plane in the classification: opening "
+                   "(the tightest 1-cycle around the hole, when there is one) or boundary (the "
+                   "reported boundary's own, as in the thesis) (default: opening)")
+      ->type_name("opening|boundary");
+  detect->add_flag("--estimate-normals", raw.estimate_normals,
+                   "Estimate normals (PCA) even when the cloud's file has some (PLY nx ny nz, "
+                   "XYZ with 6 columns, NOFF); by default the file's normals are used");
   detect->footer(
       "Files in DIR, all replaced together at the end (a failed run leaves none):\n"
       "  boundary.txt  the boundary points: the loops and their rim band, one per line "
@@ -199,12 +223,25 @@ int main_checked(int argc, char** argv)
       "loops holes (loops not outer) loop_types {surface physical outer unknown} "
       "boundary_points seconds.");
 
+  holes3d::cli::Generate_arguments generate_arguments;
+  CLI::App* generate = holes3d::cli::add_generate_command(app, generate_arguments);
+  holes3d::cli::Evaluate_arguments evaluate_arguments;
+  CLI::App* evaluate = holes3d::cli::add_evaluate_command(app, evaluate_arguments);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& success) {
     return app.exit(success); // --help, --version
   } catch (const CLI::ParseError& error) {
     return usage_error(std::string(error.what()) + " (see 'holes3d --help')");
+  }
+  if (generate->parsed()) {
+    holes3d::cli::run_generate(generate_arguments);
+    return exit_ok;
+  }
+  if (evaluate->parsed()) {
+    holes3d::cli::run_evaluate_command(evaluate_arguments);
+    return exit_ok;
   }
 
   const std::size_t default_k = detect->parsed() ? detection_defaults.neighborhood.k : betti_k;
@@ -214,6 +251,8 @@ int main_checked(int argc, char** argv)
       raw.radius.empty() ? 0 : holes3d::cli::parse_positive_number("--radius", raw.radius);
   const std::size_t threads =
       raw.threads.empty() ? 0 : holes3d::cli::parse_positive_integer("--threads", raw.threads);
+  if (!raw.max_memory.empty())
+    holes3d::cli::set_max_memory(holes3d::cli::parse_byte_count("--max-memory", raw.max_memory));
 
   holes3d::cli::Detect_options detect_options;
   holes3d::cli::Run_options options;
@@ -234,6 +273,9 @@ int main_checked(int argc, char** argv)
     if (!raw.surface_rule.empty())
       detection.classification.surface_rule =
           parse_enum("--surface-rule", raw.surface_rule, surface_rules);
+    if (!raw.hole_plane.empty())
+      detection.hole_plane = parse_enum("--hole-plane", raw.hole_plane, hole_planes);
+    detect_options.file_normals = !raw.estimate_normals;
   } else {
     options.command =
         cycles->parsed() ? holes3d::cli::Command::cycles : holes3d::cli::Command::betti;
@@ -261,6 +303,7 @@ int main_checked(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
+  holes3d::cli::install_interruption_handlers();
   try {
     return main_checked(argc, argv);
   } catch (const holes3d::Input_error& error) {

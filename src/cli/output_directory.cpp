@@ -26,6 +26,10 @@ Output_directory::Output_directory(std::string path, const std::vector<std::stri
       missing = missing.parent_path();
     for (; !missing.empty() && !fs::exists(missing, error); missing = missing.parent_path())
       created_.push_back(missing.string());
+    // Registered before they exist: an interruption in between finds nothing to remove.
+    for (const std::string& directory : created_)
+      created_removed_on_interruption_.push_back(std::make_unique<Removed_on_interruption>(
+          directory, Removed_on_interruption::Kind::directory));
     fs::create_directories(path_, error);
     if (error) {
       discard();
@@ -56,6 +60,7 @@ void Output_directory::discard() noexcept
     fs::remove(directory, error); // removes only an empty directory
   }
   created_.clear();
+  created_removed_on_interruption_.clear();
 }
 
 Output_file& Output_directory::file(const std::string& name)
@@ -73,9 +78,12 @@ void Output_directory::write(const std::string& name, const std::string& content
 
 void Output_directory::publish()
 {
+  // All files or none: an interruption waits until the last is renamed.
+  const Interruption_deferred deferred;
   for (const std::unique_ptr<Output_file>& output : files_)
     output->publish();
   published_ = true;
+  created_removed_on_interruption_.clear();
 }
 
 } // namespace holes3d::cli

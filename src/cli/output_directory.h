@@ -1,6 +1,7 @@
 // A directory of output files replaced together: every file is first written under a temporary
 // name, and only when all are written are they renamed over the previous results. A failed run
-// leaves no temporary, no half-written set, and no directory it created.
+// leaves no temporary, no half-written set, and no directory it created; nor does an interrupted
+// one (interruption.h).
 #ifndef HOLES3D_CLI_OUTPUT_DIRECTORY_H
 #define HOLES3D_CLI_OUTPUT_DIRECTORY_H
 
@@ -42,6 +43,7 @@ private:
   std::vector<std::unique_ptr<Output_file>> files_;
   // Deepest first.
   std::vector<std::string> created_;
+  std::vector<std::unique_ptr<Removed_on_interruption>> created_removed_on_interruption_;
   bool published_ = false;
 };
 

@@ -41,6 +41,13 @@ Output_file::Output_file(std::string path) : path_(std::move(path))
   if (descriptor_ < 0)
     throw failure(path_, "cannot create the output file", errno);
   temporary_ = name.data();
+  try {
+    removed_on_interruption_.emplace(temporary_, Removed_on_interruption::Kind::file);
+  } catch (...) {
+    ::close(descriptor_);
+    std::remove(temporary_.c_str());
+    throw;
+  }
   // mkstemp creates the file private (0600); give it the permissions a plain open would.
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -86,6 +93,7 @@ void Output_file::publish()
   if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
     throw failure(path_, "cannot rename the temporary file over it", errno);
   temporary_.clear();
+  removed_on_interruption_.reset();
 }
 
 } // namespace holes3d::cli

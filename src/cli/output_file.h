@@ -1,8 +1,12 @@
 // An output file written atomically: a temporary beside the target, renamed over it on commit,
-// removed otherwise. Creating the temporary first proves the path writable before any work.
+// removed otherwise (also when the process is interrupted). Creating the temporary first proves the
+// path writable before any work.
 #ifndef HOLES3D_CLI_OUTPUT_FILE_H
 #define HOLES3D_CLI_OUTPUT_FILE_H
 
+#include "interruption.h"
+
+#include <optional>
 #include <string>
 
 namespace holes3d::cli {
@@ -33,6 +37,7 @@ private:
   std::string path_;
   std::string temporary_;
   int descriptor_ = -1;
+  std::optional<Removed_on_interruption> removed_on_interruption_;
 };
 
 } // namespace holes3d::cli

@@ -94,7 +94,8 @@ Hole_classification classify_dot_array(const std::vector<double>& dots,
 
 Hole_classification classify_hole(const Point_coordinates& points, const Normal_vectors& normals,
                                   const std::vector<Point_id>& loop,
-                                  const Classification_options& options)
+                                  const Classification_options& options,
+                                  const std::vector<Point_id>* plane_loop)
 {
   if (normals.size() != points.size())
     throw std::invalid_argument("classify_hole: " + std::to_string(normals.size()) +
@@ -102,12 +103,17 @@ Hole_classification classify_hole(const Point_coordinates& points, const Normal_
   if (loop.size() < 3)
     throw std::invalid_argument("classify_hole: a loop needs 3 points, got " +
                                 std::to_string(loop.size()));
-  for (Point_id p : loop)
-    if (p >= points.size())
-      throw std::invalid_argument("classify_hole: loop vertex " + std::to_string(p) +
-                                  " is not a point id (" + std::to_string(points.size()) +
-                                  " points)");
-  const internal::Plane_frame frame = internal::fit_plane(points, loop);
+  const std::vector<Point_id>& plane_points = plane_loop ? *plane_loop : loop;
+  if (plane_points.size() < 3)
+    throw std::invalid_argument("classify_hole: a plane loop needs 3 points, got " +
+                                std::to_string(plane_points.size()));
+  for (const std::vector<Point_id>* ids : {&loop, &plane_points})
+    for (Point_id p : *ids)
+      if (p >= points.size())
+        throw std::invalid_argument("classify_hole: loop vertex " + std::to_string(p) +
+                                    " is not a point id (" + std::to_string(points.size()) +
+                                    " points)");
+  const internal::Plane_frame frame = internal::fit_plane(points, plane_points);
   std::vector<double> dots;
   dots.reserve(loop.size());
   for (Point_id p : loop) {

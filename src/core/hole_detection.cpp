@@ -10,13 +10,16 @@
 #include <holes3d/core/topological_boundary.h>
 
 #include "disjoint_sets.h"
+#include "plane_projection.h"
 #include "vector_3.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 namespace holes3d {
@@ -30,6 +33,17 @@ const char* to_string(Detection_method method)
     return "feature";
   case Detection_method::topological:
     return "topological";
+  }
+  return "?";
+}
+
+const char* to_string(Hole_plane plane)
+{
+  switch (plane) {
+  case Hole_plane::boundary:
+    return "boundary";
+  case Hole_plane::opening:
+    return "opening";
   }
   return "?";
 }
@@ -220,6 +234,43 @@ double fraction_near(const std::vector<Point_id>& cycle, const Neighborhood_grap
   return cycle.empty() ? 0 : double(near) / double(cycle.size());
 }
 
+/// Whether `cycle` winds once around the axis of `loop` (the normal of its least-squares plane
+/// through its centroid) without leaving its radius (plus `margin`): the same through-hole
+/// further along its axis (down a bore's wall, along a pipe), not a hole of its own.
+bool winds_around_axis(const std::vector<Point_id>& cycle, const std::vector<Point_id>& loop,
+                       const Point_coordinates& points, double margin)
+{
+  const internal::Plane_frame frame = internal::fit_plane(points, loop);
+  double radius = 0;
+  for (Point_id p : loop) {
+    const internal::Point_2 q = frame.project(points[p]);
+    radius = std::max(radius, std::hypot(q.x(), q.y()));
+  }
+  double turned = 0;
+  for (std::size_t i = 0; i < cycle.size(); ++i) {
+    const internal::Point_2 a = frame.project(points[cycle[i]]);
+    const internal::Point_2 b = frame.project(points[cycle[(i + 1) % cycle.size()]]);
+    if (std::hypot(a.x(), a.y()) > radius + margin)
+      return false;
+    turned += std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y());
+  }
+  return std::lround(std::abs(turned) / (2 * 3.14159265358979323846)) == 1;
+}
+
+/// The hole's opening (see Hole_plane::opening), or null when the reported boundary is a
+/// 1-cycle itself or no 1-cycle goes around the same hole.
+const std::vector<Point_id>* opening_of(const Detected_hole& hole, const Point_coordinates& points,
+                                        double margin)
+{
+  if (hole.chosen != Boundary_kind::search)
+    return nullptr;
+  for (const std::optional<Hole_boundary>* cycle : {&hole.constricted, &hole.minimal})
+    if (*cycle && (*cycle)->metrics.closed &&
+        winds_around_axis((*cycle)->vertices, hole.search->vertices, points, margin))
+      return &(*cycle)->vertices;
+  return nullptr;
+}
+
 /// The boundary `kind` of `hole`, or null when it has none (or kind is `tightest`).
 const Hole_boundary* boundary_of(const Detected_hole& hole, Boundary_kind kind)
 {
@@ -265,6 +316,57 @@ Boundary_kind choose(const Detected_hole& hole, Boundary_kind kind,
     if (boundary_of(hole, k))
       return k;
   return Boundary_kind::search;
+}
+
+std::string fixed(double value, int digits)
+{
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(digits) << value;
+  return text.str();
+}
+
+std::string count_of(std::size_t count, const char* singular, const char* plural)
+{
+  return std::to_string(count) + " " + (count == 1 ? singular : plural);
+}
+
+std::vector<std::string> detection_warnings(const Detection& detection,
+                                            const Point_coordinates& points,
+                                            const Neighborhood_graph& graph)
+{
+  std::vector<std::string> warnings;
+  // The k nearest are always neighbours; a point none of them is within epsilon of has no
+  // edge in the complex and no boundary criteria worth the name.
+  std::size_t isolated = 0;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const auto row = graph.neighbors(static_cast<Point_id>(p));
+    isolated += std::none_of(row.begin(), row.end(), [&](Point_id q) {
+      return internal::distance(points[p], points[q]) <= detection.scale.epsilon;
+    });
+  }
+  if (isolated > 0)
+    warnings.push_back(count_of(isolated, "point has", "points have") +
+                       " no neighbour within the radius: isolated points lie on no loop");
+  if (detection.beta_0 && *detection.beta_0 > 1)
+    warnings.push_back("the cloud falls into " + std::to_string(*detection.beta_0) +
+                       " pieces at the radius: holes are found in each piece, none between them");
+  if (!detection.open_chains.empty())
+    warnings.push_back(
+        count_of(detection.open_chains.size(), "boundary chain closes", "boundary chains close") +
+        " no loop (a broken border): reported as boundary points, not as holes");
+  for (std::size_t h = 0; h < detection.holes.size(); ++h) {
+    const Detected_hole& hole = detection.holes[h];
+    if (!hole.boundary().metrics.closed)
+      warnings.push_back("hole " + std::to_string(h) + ": its boundary is open (a step of " +
+                         fixed(hole.boundary().metrics.longest_step, 4) +
+                         " is longer than twice the radius)");
+    if (hole.type == Loop_type::unknown)
+      warnings.push_back("hole " + std::to_string(h) +
+                         ": type unknown (its longest orthogonal and parallel chains hold " +
+                         fixed(hole.classification.orthogonal_fraction, 2) + " and " +
+                         fixed(hole.classification.parallel_fraction, 2) + " of its points)");
+  }
+  return warnings;
 }
 
 } // namespace
@@ -447,6 +549,11 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
           match = static_cast<std::int32_t>(h);
         }
       }
+      // A class further along a through-hole than its rim (down a bore's wall) is that hole.
+      for (std::size_t h = 0; h < holes.size() && match == no_loop; ++h)
+        if (holes[h].type != Loop_type::outer && holes[h].search &&
+            winds_around_axis(cycle.minimal, holes[h].search->vertices, points, 2 * spacing))
+          match = static_cast<std::int32_t>(h);
       if (match != no_loop) {
         // A class beside an outer border is a gap at the border, not the border.
         Detected_hole& hole = holes[static_cast<std::size_t>(match)];
@@ -478,8 +585,10 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
     stages.start("classification");
   for (Detected_hole& hole : holes) {
     hole.chosen = choose(hole, options.boundary, detection.classification);
-    hole.classification =
-        classify_hole(points, detection.normals, hole.boundary().vertices, options.classification);
+    hole.classification = classify_hole(
+        points, detection.normals, hole.boundary().vertices, options.classification,
+        options.hole_plane == Hole_plane::opening ? opening_of(hole, points, 2 * spacing)
+                                                  : nullptr);
     if (hole.type != Loop_type::outer)
       hole.type = hole.classification.type;
   }
@@ -520,6 +629,7 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
     if (on_boundary[p])
       detection.boundary_points.push_back(static_cast<Point_id>(p));
   detection.holes = std::move(holes);
+  detection.warnings = detection_warnings(detection, points, neighborhood.graph);
   stages.stop();
   return detection;
 }

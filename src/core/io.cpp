@@ -41,6 +41,7 @@ using Coordinates = std::array<double, 3>;
 
 constexpr std::uint64_t max_points = std::numeric_limits<Point_id>::max();
 constexpr const char* axis_names[] = {"x", "y", "z"};
+constexpr const char* normal_names[] = {"nx", "ny", "nz"};
 
 // ------------------------------------------------------------------ text helpers
 
@@ -120,6 +121,29 @@ void check_finite(const std::string& path, const char* kind, std::size_t index,
                                   (line ? " (" + at_line(line) + ")" : std::string()) +
                                   ": coordinate " + axis_names[c] + " is " +
                                   (std::isnan(p[c]) ? "NaN" : "infinite"));
+}
+
+// A normal must give a direction: finite and not zero.
+void check_normal(const std::string& path, const char* kind, std::size_t index,
+                  const Coordinates& n, std::size_t line)
+{
+  const std::string where = std::string(kind) + " " + std::to_string(index) +
+                            (line ? " (" + at_line(line) + ")" : std::string()) + ": ";
+  for (std::size_t c = 0; c < 3; ++c)
+    if (!std::isfinite(n[c]))
+      throw Input_error(path, where + "normal " + normal_names[c] + " is " +
+                                  (std::isnan(n[c]) ? "NaN" : "infinite"));
+  if (n[0] == 0 && n[1] == 0 && n[2] == 0)
+    throw Input_error(path, where + "the normal is zero");
+}
+
+// The three values from tokens[first] on, already checked to be numbers.
+Coordinates parse_normal(const std::vector<std::string_view>& tokens, std::size_t first)
+{
+  Coordinates n{};
+  for (std::size_t c = 0; c < 3; ++c)
+    parse_number(tokens[first + c], n[c]);
+  return n;
 }
 
 // Parses the coordinate tokens of one point; a token that is no number is named.
@@ -212,9 +236,12 @@ void check_stream(const std::string& path, const std::ifstream& in)
 
 // ------------------------------------------------------------------ XYZ
 
-Point_coordinates read_xyz(const std::string& path, std::ifstream& in)
+Point_cloud read_xyz(const std::string& path, std::ifstream& in, bool keep_normals)
 {
-  Point_coordinates points;
+  Point_cloud cloud;
+  Point_coordinates& points = cloud.points;
+  Normal_vectors normals;
+  std::size_t columns = 0; // of the first point line
   std::string line;
   std::vector<std::string_view> tokens;
   std::size_t line_number = 0;
@@ -237,20 +264,34 @@ Point_coordinates read_xyz(const std::string& path, std::ifstream& in)
       throw Input_error(path, at_line(line_number) +
                                   ": expected 3 or 6 numbers (x y z [nx ny nz]), found " +
                                   std::to_string(tokens.size()) + " values");
-    points.push_back(parse_coordinates(path, "point", points.size(), tokens, line_number));
+    if (columns == 0)
+      columns = tokens.size();
+    // A normal for some points only would pair the rest with nothing: all or none.
+    if (keep_normals && tokens.size() != columns)
+      throw Input_error(path, at_line(line_number) + ": " + std::to_string(tokens.size()) +
+                                  " values, the first point has " + std::to_string(columns) +
+                                  " (normals must be given for every point or none)");
+    const std::size_t index = points.size();
+    points.push_back(parse_coordinates(path, "point", index, tokens, line_number));
     check_numbers(path, tokens, 3, line_number);
     check_point_count(path, points.size());
+    if (keep_normals && columns == 6) {
+      normals.push_back(parse_normal(tokens, 3));
+      check_normal(path, "point", index, normals.back(), line_number);
+    }
   }
   check_stream(path, in);
   if (has_declared_count && declared_count != points.size())
     throw Input_error(path, "the first line declares " + std::to_string(declared_count) +
                                 " points, the file holds " + std::to_string(points.size()));
-  return points;
+  if (keep_normals && columns == 6)
+    cloud.normals = std::move(normals);
+  return cloud;
 }
 
 // ------------------------------------------------------------------ OFF
 
-Point_coordinates read_off(const std::string& path, std::ifstream& in)
+Point_cloud read_off(const std::string& path, std::ifstream& in, bool keep_normals)
 {
   std::string line;
   std::vector<std::string_view> tokens;
@@ -306,7 +347,9 @@ Point_coordinates read_off(const std::string& path, std::ifstream& in)
   check_point_count(path, vertex_count);
 
   const std::size_t needed = has_normals ? 6 : 3;
-  Point_coordinates points;
+  Point_cloud cloud;
+  Point_coordinates& points = cloud.points;
+  Normal_vectors normals;
   points.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(vertex_count, 1u << 20)));
   while (points.size() < vertex_count) {
     if (!next_line())
@@ -318,11 +361,19 @@ Point_coordinates read_off(const std::string& path, std::ifstream& in)
       throw Input_error(path, at_line(line_number) + ": vertex " + std::to_string(points.size()) +
                                   " has " + std::to_string(tokens.size()) + " values, expected " +
                                   (has_normals ? "6 (x y z nx ny nz)" : "at least 3 (x y z)"));
-    points.push_back(parse_coordinates(path, "vertex", points.size(), tokens, line_number));
+    const std::size_t index = points.size();
+    points.push_back(parse_coordinates(path, "vertex", index, tokens, line_number));
     check_numbers(path, tokens, 3, line_number);
+    if (keep_normals && has_normals) {
+      // Geomview's order: x y z, the normal, then colour and texture coordinates.
+      normals.push_back(parse_normal(tokens, 3));
+      check_normal(path, "vertex", index, normals.back(), line_number);
+    }
   }
   check_stream(path, in);
-  return points;
+  if (keep_normals && has_normals)
+    cloud.normals = std::move(normals);
+  return cloud;
 }
 
 // ------------------------------------------------------------------ PLY
@@ -405,6 +456,28 @@ bool read_header_line(std::istream& in, std::string& line)
     line += static_cast<char>(c);
   }
   return !line.empty();
+}
+
+// Whether the vertex element carries normals: all of nx, ny, nz as float or double, or none.
+bool has_ply_normals(const std::string& path, const Ply_element& vertex)
+{
+  std::string present, missing;
+  for (const char* name : normal_names) {
+    const auto found =
+        std::find_if(vertex.properties.begin(), vertex.properties.end(),
+                     [name](const Ply_property& property) { return property.name == name; });
+    (found == vertex.properties.end() ? missing : present) += std::string(" ") + name;
+    if (found != vertex.properties.end() && (found->is_list() || !is_ply_float(found->type)))
+      throw Input_error(path, "PLY vertex property '" + std::string(name) + "' is " +
+                                  (found->is_list() ? "a list" : "of type " + found->type) +
+                                  "; only float and double normals are supported");
+  }
+  if (!present.empty() && !missing.empty())
+    throw Input_error(path, "malformed PLY header: the vertex element has the normal "
+                            "properties" +
+                                present + " but not" + missing +
+                                " (normals need all three or none)");
+  return missing.empty();
 }
 
 Ply_header read_ply_header(const std::string& path, std::ifstream& in)
@@ -706,10 +779,45 @@ struct Make_coordinates
   Coordinates operator()(double x, double y, double z) const { return {x, y, z}; }
 };
 
-Point_coordinates read_ply(const std::string& path, std::ifstream& in, std::uint64_t file_size)
+using Point_and_normal = std::array<double, 6>;
+
+struct Make_point_and_normal
+{
+  Point_and_normal operator()(double x, double y, double z, double nx, double ny, double nz) const
+  {
+    return {x, y, z, nx, ny, nz};
+  }
+};
+
+// CGAL reads the data; `Row` is what one vertex becomes.
+template <class Row, class Make, class... Properties>
+std::vector<Row> read_ply_rows(const std::string& path, const Ply_header& header, std::ifstream& in,
+                               Properties... properties)
+{
+  const std::uint64_t vertex_count = header.elements[header.vertex].count;
+  std::vector<Row> rows;
+  // Capped: a binary file with list elements before the vertices is not size-checked, and its
+  // vertex count may be a lie.
+  rows.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(vertex_count, 1u << 20)));
+  Prefixed_file_buffer buffer(cgal_header(header), in);
+  std::istream stream(&buffer);
+  const bool ok = CGAL::IO::read_PLY_with_properties<Row>(
+      stream, std::back_inserter(rows),
+      std::make_tuple(CGAL::Identity_property_map<Row>(), Make(),
+                      CGAL::IO::PLY_property<double>(properties)...));
+  check_stream(path, in);
+  if (!ok || rows.size() != vertex_count)
+    throw Input_error(path, "the header declares " + std::to_string(vertex_count) +
+                                " vertices, CGAL's PLY reader stopped after " +
+                                std::to_string(rows.size()) + " (truncated or malformed data)");
+  return rows;
+}
+
+Point_cloud read_ply(const std::string& path, std::ifstream& in, std::uint64_t file_size,
+                     bool keep_normals)
 {
   const Ply_header header = read_ply_header(path, in);
-  const std::uint64_t vertex_count = header.elements[header.vertex].count;
+  const bool with_normals = keep_normals && has_ply_normals(path, header.elements[header.vertex]);
   if (header.format == Ply_format::ascii) {
     check_ply_ascii(path, header, in);
     check_stream(path, in);
@@ -719,28 +827,31 @@ Point_coordinates read_ply(const std::string& path, std::ifstream& in, std::uint
     check_ply_binary_size(path, header, file_size);
   }
 
-  Point_coordinates points;
-  points.reserve(static_cast<std::size_t>(vertex_count));
-  Prefixed_file_buffer buffer(cgal_header(header), in);
-  std::istream stream(&buffer);
-  const bool ok = CGAL::IO::read_PLY_with_properties<Coordinates>(
-      stream, std::back_inserter(points),
-      std::make_tuple(CGAL::Identity_property_map<Coordinates>(), Make_coordinates(),
-                      CGAL::IO::PLY_property<double>("x"), CGAL::IO::PLY_property<double>("y"),
-                      CGAL::IO::PLY_property<double>("z")));
-  check_stream(path, in);
-  if (!ok || points.size() != vertex_count)
-    throw Input_error(path, "the header declares " + std::to_string(vertex_count) +
-                                " vertices, CGAL's PLY reader stopped after " +
-                                std::to_string(points.size()) + " (truncated or malformed data)");
-  for (std::size_t i = 0; i < points.size(); ++i)
-    check_finite(path, "vertex", i, points[i], 0);
-  return points;
+  Point_cloud cloud;
+  if (!with_normals) {
+    cloud.points = read_ply_rows<Coordinates, Make_coordinates>(path, header, in, "x", "y", "z");
+  } else {
+    const std::vector<Point_and_normal> rows =
+        read_ply_rows<Point_and_normal, Make_point_and_normal>(path, header, in, "x", "y", "z",
+                                                               "nx", "ny", "nz");
+    cloud.points.reserve(rows.size());
+    cloud.normals.emplace();
+    cloud.normals->reserve(rows.size());
+    for (const Point_and_normal& row : rows) {
+      cloud.points.push_back({row[0], row[1], row[2]});
+      cloud.normals->push_back({row[3], row[4], row[5]});
+    }
+  }
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    check_finite(path, "vertex", i, cloud.points[i], 0);
+    if (cloud.normals)
+      check_normal(path, "vertex", i, (*cloud.normals)[i], 0);
+  }
+  return cloud;
 }
 
-} // namespace
-
-Point_coordinates read_points(const std::string& path)
+// The normals are read and checked only when they are kept.
+Point_cloud read_cloud(const std::string& path, bool keep_normals)
 {
   if (path.empty())
     throw Input_error(path, "empty file name");
@@ -753,12 +864,24 @@ Point_coordinates read_points(const std::string& path)
                                 "; supported: " + supported_list());
   std::ifstream in;
   const std::uint64_t file_size = open_nonempty(path, in);
-  Point_coordinates points = extension == "ply"   ? read_ply(path, in, file_size)
-                             : extension == "xyz" ? read_xyz(path, in)
-                                                  : read_off(path, in);
-  if (points.empty())
+  Point_cloud cloud = extension == "ply"   ? read_ply(path, in, file_size, keep_normals)
+                      : extension == "xyz" ? read_xyz(path, in, keep_normals)
+                                           : read_off(path, in, keep_normals);
+  if (cloud.points.empty())
     throw Input_error(path, "the file holds no points");
-  return points;
+  return cloud;
+}
+
+} // namespace
+
+Point_coordinates read_points(const std::string& path)
+{
+  return read_cloud(path, false).points;
+}
+
+Point_cloud read_point_cloud(const std::string& path)
+{
+  return read_cloud(path, true);
 }
 
 } // namespace holes3d

@@ -124,5 +124,26 @@ write("bad_header.off", "PLY\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
 write("short.off", "OFF\n10 0 0\n0 0 0\n1 0 0\n0 1 0\n")
 write("nan.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 nan 0\n")
 write("not_a_dir", "plain file\n")
+
+# ---------------------------------------------------------------- degenerate geometry
+# The cloud moved by 1e9 (doubles: float32 would round it to a 64-unit grid).
+write("offset_1e9.ply", binary_ply([(x + 1e9, y + 1e9, z) for x, y, z in points], "<", "d"))
+write("identical.xyz", "1.5 -2 3\n" * 100)
+write("collinear.xyz", "".join("%d 0 0\n" % i for i in range(100)))
+# An exact grid: every spacing ties, every neighbourhood is symmetric.
+write("flat_grid.xyz", "".join("%d %d 0\n" % (i, j) for i in range(30) for j in range(30)))
+# Two copies of the cloud 10000 units apart.
+write("two_clusters.ply", binary_ply(points + [(x + 1e4, y, z) for x, y, z in points], "<", "d"))
+# A 100 x 100 jittered grid with three holes (about 8600 points), for the thread-count
+# comparison: every parallel loop gets several chunks.
+medium = [(i + 0.2 * rng.uniform(-1, 1), j + 0.2 * rng.uniform(-1, 1), 0.02 * rng.uniform(-1, 1))
+          for i in range(100) for j in range(100)]
+medium = [p for p in medium if all(math.hypot(p[0] - cx, p[1] - cy) >= r
+                                   for cx, cy, r in ((25, 25, 8), (70, 30, 10), (45, 72, 14)))]
+write("medium.ply", binary_ply(medium, "<", "d"))
+# A 40-point circle: small enough for a radius spanning it (the complete graph).
+write("small_circle.xyz", "".join("%r %r 0\n" % (10 * math.cos(t * math.pi / 20),
+                                                  10 * math.sin(t * math.pi / 20))
+                                  for t in range(40)))
 os.mkdir(path("dir.ply"))
 print(n)

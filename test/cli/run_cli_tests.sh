@@ -354,6 +354,8 @@ expect_error "detect: bad --method" "--method: must be one of combined, feature,
   detect "$good" --method best
 expect_error "detect: bad --surface-rule" "--surface-rule: must be one of not_physical, parallel_chain; got 'flat'" \
   detect "$good" --surface-rule flat
+expect_error "detect: bad --hole-plane" "--hole-plane: must be one of opening, boundary; got 'tilted'" \
+  detect "$good" --hole-plane tilted
 expect_error "detect: bad --boundary" "--boundary: must be one of tightest, minimal, search, constricted; got 'loose'" \
   detect "$good" --boundary loose
 expect_error "detect: --threshold above 1" "--threshold: must be between 0 and 1, got '1.5'" \
@@ -420,7 +422,7 @@ else
   if [ "$same" = yes ]; then pass "detect: --threads 1 writes the same files"; else fail "detect: --threads 1" "$same"; fi
 fi
 
-run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain
+run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain --hole-plane boundary
 if [ "$rc" -ne 0 ]; then
   fail "detect: options" "exit code $rc: $(head -c 600 "$tmp/err")"
 else
@@ -433,11 +435,22 @@ bad = {k: d.get(k) for k, v in want.items() if d.get(k) != v}
 bad.update({"chosen": h["chosen"] for h in d["holes"] if h["chosen"] != "search"})
 if d["classification"]["surface_rule"] != "parallel_chain":
     bad["surface_rule"] = d["classification"]["surface_rule"]
+if d["hole_plane"] != "boundary" or not isinstance(d["warnings"], list):
+    bad["hole_plane/warnings"] = [d["hole_plane"], d["warnings"]]
 print("ok" if not bad else json.dumps(bad))
 PY
 )
   if [ "$check" = ok ]; then pass "detect: options recorded in report.json"; else fail "detect: options" "$check"; fi
 fi
+
+# The file's normals are used when it has some; --estimate-normals ignores them.
+with_normals=$here/../../data/plate_drilled_scan.normals.ply
+for flag in "" --estimate-normals; do
+  run detect "$with_normals" --out "$in/det/normals$flag" -q $flag
+  want=$([ -z "$flag" ] && echo file || echo estimated)
+  got=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["normals"])' "$in/det/normals$flag/report.json" 2>/dev/null)
+  if [ "$rc" -eq 0 ] && [ "$got" = "$want" ]; then pass "detect: normals $want ${flag}"; else fail "detect: normals ${flag}" "exit code $rc, normals '$got': $(head -c 300 "$tmp/err")"; fi
+done
 
 # A failed run leaves an earlier result untouched, no temporary, and no directory it created.
 cp -r "$in/det/cloud.holes" "$in/det/previous"
@@ -453,6 +466,239 @@ if [ "$rc" -eq 2 ] && [ ! -e "$in/det/fresh" ]; then
 else
   fail "detect: failed run" "rc $rc: $(ls -R "$in/det/fresh" 2>&1)"
 fi
+
+# ---------------------------------------------------------------- bad inputs for detect
+# The reader errors reach detect with the same messages, before any output is created.
+for case in "empty.ply|the file is empty" \
+  "truncated.ply|truncated binary PLY: the header declares $n vertices" \
+  "more_declared_binary.ply|truncated binary PLY: the header declares $((n + 100)) vertices" \
+  "more_declared_ascii.ply|the header declares $((n + 100)) vertices, the file ends after $n" \
+  "int_x.ply|PLY vertex property 'x' is of type int; only float and double" \
+  "garbage.ply|not a PLY file: the first line is not 'ply'" \
+  "nan_binary.ply|vertex 5: coordinate y is NaN" "inf_binary.ply|vertex 7: coordinate x is infinite" \
+  "nan.xyz|point 1 \\(line 2\\): coordinate y is NaN" "inf.xyz|point 2 \\(line 3\\): coordinate z is infinite" "two_points.ply|only 2 points"; do
+  file=${case%%|*}
+  expect_error "detect: $file" "$file: ${case#*|}" detect "$in/$file" --out "$in/bad_detect/out"
+done
+if [ ! -e "$in/bad_detect" ]; then pass "detect: bad inputs create no directory"; else fail "detect: bad inputs" "created $in/bad_detect"; fi
+
+# ---------------------------------------------------------------- unwritable output
+# Reported before the cloud is read: the message is the only output.
+expect_error "detect: --out an existing unwritable directory" "/sys/boundary.txt: cannot create the output file: Permission denied" \
+  detect "$good" --out /sys
+expect_error "detect: --out unwritable, cloud not read" "/sys/boundary.txt: cannot create the output file" \
+  detect "$in/garbage.ply" --out /sys
+expect_error "cycles: --out in an unwritable directory" "/sys/c.txt: cannot create the output file: Permission denied" \
+  cycles "$in/garbage.ply" --out /sys/c.txt
+
+# ---------------------------------------------------------------- degenerate geometry
+# check_loops DIR CHECK: runs the python CHECK on loops = [(type, [ids])] and boundary = [ids]
+# of DIR; prints "ok" or the problem.
+check_loops() {
+  python3 - "$1" "$2" <<'PY'
+import os, sys
+out, check = sys.argv[1], sys.argv[2]
+loops = [(l.split()[0], [int(w) for w in l.split()[1:]])
+         for l in open(os.path.join(out, "loops.txt")).read().splitlines()]
+boundary = [int(w) for w in open(os.path.join(out, "boundary.txt")).read().split()]
+def canonical(ids):  # up to rotation and direction
+    i = ids.index(min(ids))
+    r = ids[i:] + ids[:i]
+    return tuple(r if len(r) < 3 or r[1] < r[-1] else [r[0]] + r[1:][::-1])
+problem = eval(check)
+print(problem or "ok")
+PY
+}
+# expect_detect NAME CHECK ARGS...: exit code 0, then check_loops on the --out directory, which
+# must be the last two arguments.
+expect_detect() {
+  local name=$1 check=$2
+  shift 2
+  run "$@"
+  if [ "$rc" -ne 0 ]; then
+    fail "$name" "exit code $rc: $(head -c 400 "$tmp/err")"
+    return
+  fi
+  local result
+  result=$(check_loops "${*: -1}" "$check")
+  if [ "$result" = ok ]; then pass "$name"; else fail "$name" "$result"; fi
+}
+# expect_betti NAME BETA0 BETA1 STDERR_PATTERN ARGS...: exit 0, the Betti numbers, and stderr
+# matching the pattern ("^$": empty, with -q).
+expect_betti() {
+  local name=$1 b0=$2 b1=$3 pattern=$4
+  shift 4
+  run betti "$@"
+  if [ "$rc" -ne 0 ]; then
+    fail "$name" "exit code $rc: $(head -c 400 "$tmp/err")"
+  elif [ "$(json_field beta0)" != "$b0" ] || [ "$(json_field beta1)" != "$b1" ]; then
+    fail "$name" "beta0 $(json_field beta0), beta1 $(json_field beta1), expected $b0, $b1"
+  elif ! grep -Eq -- "$pattern" "$tmp/err" && ! { [ "$pattern" = '^$' ] && [ ! -s "$tmp/err" ]; }; then
+    fail "$name" "stderr does not match /$pattern/: $(head -c 400 "$tmp/err")"
+  else
+    pass "$name"
+  fi
+}
+whole_cloud="warning: --radius 1e\+09 spans the whole cloud: every pair of points is joined, so no hole can be seen at this scale; the default radius would be about 6.69"
+
+# Coordinates near 1e9 (doubles): the same complex, the same boundary points and loops as the
+# cloud at the origin.
+run betti "$in/offset_1e9.ply"
+offset_result=$(json_result | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("beta0","beta1","edges","triangles","essential_edges")])')
+reference_result=$(echo "$reference" | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("beta0","beta1","edges","triangles","essential_edges")])')
+if [ "$rc" -eq 0 ] && [ "$offset_result" = "$reference_result" ]; then
+  pass "offset 1e9: betti gives the complex of the cloud at the origin"
+else
+  fail "offset 1e9: betti" "rc $rc: $offset_result, expected $reference_result"
+fi
+expect_detect "offset 1e9: detect gives the boundary points and loops of the cloud at the origin" \
+  "(open('$in/det/cloud.holes/boundary.txt').read() != open('$in/d_offset/boundary.txt').read() and 'boundary.txt differs') or \
+   (sorted((t, canonical(l)) for t, l in loops) != sorted((l.split()[0], canonical([int(w) for w in l.split()[1:]])) for l in open('$in/det/cloud.holes/loops.txt')) and 'loops differ')" \
+  detect "$in/offset_1e9.ply" -q --out "$in/d_offset"
+
+# All points identical: no spacing, so no default radius; any radius joins them all.
+expect_error "identical points: betti" "identical.xyz: the average spacing is 0 \(each point coincides with its 6 nearest neighbours\); pass --radius" \
+  betti "$in/identical.xyz"
+expect_error "identical points: detect" "identical.xyz: the average spacing is 0" detect "$in/identical.xyz" --out "$in/d_identical"
+expect_betti "identical points, --radius 1: betti beta0 = 1, beta1 = 0, a warning" 1 0 \
+  "warning: --radius 1 spans the whole cloud" "$in/identical.xyz" --radius 1 -q
+expect_detect "identical points, --radius 1: detect finds no loop" \
+  "(loops or boundary) and 'loops %s' % loops" detect "$in/identical.xyz" --radius 1 -q --out "$in/d_identical"
+
+# Collinear points: connected, no loop.
+expect_betti "collinear: betti beta0 = 1, beta1 = 0" 1 0 '^$' "$in/collinear.xyz" -q
+expect_detect "collinear: detect finds no loop" "(loops or boundary) and 'loops %s' % loops" \
+  detect "$in/collinear.xyz" -q --out "$in/d_collinear"
+
+# An exact 30 x 30 grid (ids i * 30 + j): every distance ties; one outer loop on the border.
+expect_betti "flat grid: betti beta0 = 1, beta1 = 0" 1 0 '^$' "$in/flat_grid.xyz" -q
+expect_detect "flat grid: detect finds one outer loop, within one spacing of the border" \
+  "(len(loops) != 1 or loops[0][0] != 'outer' or len(loops[0][1]) < 100 or \
+    any(min(i // 30, i % 30, 29 - i // 30, 29 - i % 30) > 1 for i in loops[0][1])) and 'loops %s' % loops" \
+  detect "$in/flat_grid.xyz" -q --out "$in/d_grid"
+
+# Two copies of the cloud far apart: two components, and each copy has the loops of the other.
+expect_betti "two clusters: betti beta0 = 2, beta1 = 2" 2 2 '^$' "$in/two_clusters.ply" -q
+expect_detect "two clusters: detect finds the same loops in both (ids shifted by $n)" \
+  "(len(loops) != 4 or sorted(t for t, l in loops) != ['outer', 'outer', 'surface', 'surface'] or \
+    sorted((t, canonical([i - $n for i in l])) for t, l in loops if min(l) >= $n) != \
+    sorted((t, canonical(l)) for t, l in loops if max(l) < $n)) and 'loops %s' % [(t, len(l), min(l)) for t, l in loops]" \
+  detect "$in/two_clusters.ply" -q --out "$in/d_clusters"
+
+# A radius below the nearest-neighbour distances: refused, with the default named.
+expect_error "tiny radius: betti" "--radius 1e-06: most points have no other point within it \(an estimated 0 pairs for $n points\), so the complex would be isolated points; the default radius would be about 2.44" \
+  betti "$good" --radius 1e-6
+expect_error "tiny radius: detect" "--radius 1e-06: most points have no other point within it" \
+  detect "$good" --radius 1e-6 --out "$in/d_tiny"
+expect_error "tiny radius: cycles" "--radius 0.3: most points have no other point within it" \
+  cycles "$good" --radius 0.3 --out "$in/d_tiny.txt"
+if [ ! -e "$in/d_tiny" ] && [ ! -e "$in/d_tiny.txt" ]; then pass "tiny radius: no output"; else fail "tiny radius" "output left"; fi
+
+# A radius spanning a small cloud: the complete graph, allowed with a warning.
+run betti "$in/small_circle.xyz" --radius 1e9 -q
+if [ "$rc" -eq 0 ] && [ "$(json_field beta0)" = 1 ] && [ "$(json_field beta1)" = 0 ] &&
+  [ "$(json_field edges)" = 780 ] && grep -Eq -- "$whole_cloud" "$tmp/err"; then
+  pass "huge radius: betti on 40 points gives the complete graph (780 edges), beta1 = 0, a warning"
+else
+  fail "huge radius: betti" "rc $rc: $(tail -n 1 "$tmp/out" | head -c 300) $(head -c 300 "$tmp/err")"
+fi
+expect_detect "huge radius: detect finds no loop" "(loops or boundary) and 'loops %s' % loops" \
+  detect "$in/small_circle.xyz" --radius 1e9 -q --out "$in/d_huge"
+if grep -Eq -- "$whole_cloud" "$tmp/err"; then pass "huge radius: detect warns"; else fail "huge radius: detect warning" "$(head -c 300 "$tmp/err")"; fi
+# ... and on a cloud of 1400 points it is refused (see "radius huge").
+expect_error "huge radius: detect refused on $n points" "--radius 1e\+09 would put about [0-9]+ points in each neighbourhood" \
+  detect "$good" --radius 1e9 --out "$in/d_huge2"
+
+# ---------------------------------------------------------------- --max-memory
+expect_error "--max-memory 1M: default radius refused" "the default radius \(2.5 x spacing, about 2.44\) would need about [0-9.]+ MB for an estimated [0-9.e+]+ edges, more than the memory budget of 1 MB \(--max-memory\); a --radius up to about [0-9.]+ fits$" \
+  betti "$good" --max-memory 1M
+expect_error "--max-memory 3M: detect --radius 3 refused" "--radius 3 would need about [0-9.]+ MB .*memory budget of 3 MB \(--max-memory\); a --radius up to about 2.9 fits \(the default would be about 2.44\)" \
+  detect "$good" --radius 3 --max-memory 3M --out "$in/d_memory"
+expect_detect "--max-memory 3M: detect --radius 2.9 (the radius named) runs" "len(loops) != 2 and 'loops %s' % loops" \
+  detect "$good" --radius 2.9 --max-memory 3M -q --out "$in/d_memory"
+expect_error "--max-memory 1M: detect refuses k 24" "--k 24: the k nearest neighbours alone would need about [0-9.]+ MB .*; use a smaller --k" \
+  detect "$good" --max-memory 1M --out "$in/d_memory2"
+expect_error "--max-memory: cycles" "memory budget of 1 MB \(--max-memory\)" cycles "$good" --max-memory 1000kB --out "$in/d_memory.txt"
+expect_error "--max-memory 0" "--max-memory: expected a positive number of bytes such as 8G, 500M or 2e9, got '0'" \
+  betti "$good" --max-memory 0
+expect_error "--max-memory abc" "--max-memory: expected a positive number of bytes such as 8G, 500M or 2e9, got '4X'" \
+  betti "$good" --max-memory 4X
+run betti "$good" --max-memory 8GB -q
+if [ "$rc" -eq 0 ] && [ "$(json_result)" = "$reference" ]; then pass "--max-memory 8GB: same result"; else fail "--max-memory 8GB" "rc $rc: $(head -c 300 "$tmp/err")"; fi
+
+# ---------------------------------------------------------------- determinism
+# detect writes the same bytes with 1, 2 and 4 threads, run twice each; report.json differs only
+# in its timings, thread count and output path.
+report_without_run() {
+  python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+for key in ("seconds", "threads", "out"):
+    d.pop(key)
+print(json.dumps(d, sort_keys=True))' "$1"
+}
+same=yes
+for run_id in 1a 1b 2a 2b 4a 4b; do
+  run detect "$in/medium.ply" --threads "${run_id%?}" -q --out "$in/threads/$run_id"
+  [ "$rc" -eq 0 ] || same="no: run $run_id exit code $rc: $(head -c 300 "$tmp/err")"
+done
+if [ "$same" = yes ]; then
+  for run_id in 1b 2a 2b 4a 4b; do
+    for file in boundary.txt loops.txt points.ply; do
+      cmp -s "$in/threads/1a/$file" "$in/threads/$run_id/$file" || same="no: $file of run $run_id differs"
+    done
+    [ "$(report_without_run "$in/threads/1a/report.json")" = "$(report_without_run "$in/threads/$run_id/report.json")" ] ||
+      same="no: report.json of run $run_id differs"
+  done
+  [ "$(check_loops "$in/threads/1a" "len(loops) != 4 and 'loops %s' % len(loops)")" = ok ] || same="no: not 4 loops"
+fi
+if [ "$same" = yes ]; then pass "detect: same bytes with --threads 1, 2, 4, twice each"; else fail "detect: determinism" "$same"; fi
+
+# ---------------------------------------------------------------- interruption
+# SIGINT or SIGTERM during detect or cycles: exit status 130 or 143, "interrupted", and neither
+# output nor temporary left (a directory the run created is removed, an existing one emptied).
+python3 - "$in/big.ply" <<'PY'
+import random, struct, sys
+r = random.Random(7)
+pts = [(i + 0.2 * r.uniform(-1, 1), j + 0.2 * r.uniform(-1, 1), 0.0) for i in range(400) for j in range(400)]
+head = ("ply\nformat binary_little_endian 1.0\nelement vertex %d\nproperty float x\n"
+        "property float y\nproperty float z\nend_header\n" % len(pts)).encode()
+open(sys.argv[1], "wb").write(head + b"".join(struct.pack("<3f", *p) for p in pts))
+PY
+mkdir -p "$in/interrupt/existing"
+# interrupt NAME SIGNAL STATUS WATCHED_DIR ARGS...: starts the run, waits until its temporaries
+# are in WATCHED_DIR (the run is under way) and half a second more, sends SIGNAL.
+interrupt() {
+  local name=$1 signal=$2 status=$3 watched=$4
+  shift 4
+  "$bin" "$@" >"$tmp/out" 2>"$tmp/err" &
+  local pid=$! i
+  for i in $(seq 200); do
+    ls "$watched"/*.tmp-* >/dev/null 2>&1 && break
+    sleep 0.05
+  done
+  sleep 0.5
+  kill "-$signal" "$pid"
+  wait "$pid"
+  rc=$?
+  if [ "$rc" -ne "$status" ]; then
+    fail "$name" "exit status $rc, expected $status (0: the run ended before the signal): $(head -c 300 "$tmp/err")"
+  elif [ "$(tail -n 1 "$tmp/err")" != "holes3d: interrupted" ]; then
+    fail "$name" "stderr: $(head -c 300 "$tmp/err")"
+  else
+    pass "$name"
+  fi
+}
+interrupt "detect: SIGINT" INT 130 "$in/interrupt/new/sub" detect "$in/big.ply" -q --out "$in/interrupt/new/sub"
+if [ ! -e "$in/interrupt/new" ]; then pass "detect: SIGINT removes the directories it created"; else fail "detect: SIGINT" "left $(ls -R "$in/interrupt/new")"; fi
+interrupt "detect: SIGTERM" TERM 143 "$in/interrupt/existing" detect "$in/big.ply" -q --out "$in/interrupt/existing"
+if [ -d "$in/interrupt/existing" ] && [ -z "$(ls -A "$in/interrupt/existing")" ]; then
+  pass "detect: SIGTERM leaves an existing directory empty"
+else
+  fail "detect: SIGTERM" "left $(ls -A "$in/interrupt/existing")"
+fi
+interrupt "cycles: SIGINT" INT 130 "$in/interrupt" cycles "$in/big.ply" -q --out "$in/interrupt/cycles.txt"
+if [ -z "$(ls "$in/interrupt" | grep cycles)" ]; then pass "cycles: SIGINT leaves no file"; else fail "cycles: SIGINT" "left $(ls "$in/interrupt")"; fi
 
 run --help
 if [ "$rc" -eq 0 ] && grep -q betti "$tmp/out" && grep -q cycles "$tmp/out" && grep -q detect "$tmp/out"; then pass "--help"; else fail "--help" "rc $rc"; fi
@@ -489,6 +735,63 @@ if [ -n "$data_dir" ]; then
       fail "bundled example: detect" "$check $(tail -n 1 "$tmp/out")"
     fi
   fi
+fi
+
+# --- generate: the same arguments write the same bytes; the ground truth fits the cloud.
+gen=$tmp/gen
+mkdir "$gen"
+run generate plate_drilled_scan --points 1500 --seed 5 --out "$gen/a.ply"
+if [ "$rc" -eq 0 ] && [ "$(json_field points)" = 1500 ] && [ -s "$gen/a.normals.ply" ] && [ -s "$gen/a.gt.json" ]; then
+  pass "generate writes the cloud, the normals and the ground truth"
+else
+  fail "generate" "rc $rc: $(head -c 300 "$tmp/err")"
+fi
+run generate plate_drilled_scan --points 1500 --seed 5 --out "$gen/b.ply"
+if cmp -s "$gen/a.ply" "$gen/b.ply" && cmp -s "$gen/a.normals.ply" "$gen/b.normals.ply" &&
+  [ "$(sed 's/"b\./"a./g; s/"name":"b"/"name":"a"/' "$gen/b.gt.json")" = "$(cat "$gen/a.gt.json")" ]; then
+  pass "generate: the same seed gives the same bytes"
+else
+  fail "generate: the same seed gives the same bytes" "files differ"
+fi
+run generate plate_drilled_scan --points 1500 --seed 6 --out "$gen/c.ply"
+if [ "$rc" -eq 0 ] && ! cmp -s "$gen/a.ply" "$gen/c.ply"; then pass "generate: another seed, another cloud"; else fail "generate: another seed" "rc $rc or same bytes"; fi
+gt_check=$(python3 - "$gen/a.ply" "$gen/a.gt.json" <<'PYEOF'
+import json, sys
+data = open(sys.argv[1], "rb").read()
+header = data[:data.index(b"end_header\n")].decode()
+count = int(header.split("element vertex ")[1].split()[0])
+gt = json.load(open(sys.argv[2]))
+rims = [i for h in gt["holes"] for i in h["rim"]]
+labels = gt["boundary_labels"]
+ok = (gt["format"] == "holebench-gt/1" and gt["n_points"] == count == len(labels)
+      and len(data) - len(header) - len("end_header\n") == 12 * count
+      and all(0 <= i < count for i in rims) and len(rims) == len(set(rims))
+      and [h["type"] for h in gt["holes"]] == ["outer", "physical", "surface"]
+      and all(labels[i] == h["id"] for h in gt["holes"] for i in h["rim"]))
+print("ok" if ok else "bad")
+PYEOF
+)
+if [ "$gt_check" = ok ]; then pass "generate: the ground truth fits the cloud"; else fail "generate: ground truth" "$gt_check"; fi
+expect_error "generate: unknown kind lists the kinds" "KIND: must be one of plane_holes.*mug; got 'cube'" generate cube --out "$gen/d.ply"
+expect_error "generate: too few points" "--points: must be between 500 and" generate pipe --points 10 --out "$gen/d.ply"
+expect_error "generate: too many points" "--points: must be between 500 and" generate pipe --points 20000000 --out "$gen/d.ply"
+expect_error "generate: negative noise" "--noise: must be between 0 and 1" generate pipe --noise -0.5 --out "$gen/d.ply"
+expect_error "generate: bad seed" "--seed: must be an integer >= 0" generate pipe --seed x --out "$gen/d.ply"
+expect_error "generate: --out must be a .ply" "--out: must name a FILE.ply" generate pipe --out "$gen/d.txt"
+expect_error "generate: unwritable --out" "cannot create the output file" generate pipe --out "$gen/missing/d.ply"
+if [ -z "$(ls "$gen" | grep -v '^[abc]\.')" ]; then pass "generate: failed runs leave no files"; else fail "generate: failed runs leave files" "$(ls "$gen")"; fi
+if [ -n "$data_dir" ]; then
+  # The bundled generated examples (commands in data/README.md) are reproducible byte for byte.
+  for kind in plate_drilled_scan torus_full; do
+    run generate "$kind" --points 4000 --seed 1 --out "$gen/$kind.ply"
+    if [ "$rc" -eq 0 ] && cmp -s "$gen/$kind.ply" "$data_dir/$kind.ply" &&
+      cmp -s "$gen/$kind.normals.ply" "$data_dir/$kind.normals.ply" &&
+      cmp -s "$gen/$kind.gt.json" "$data_dir/$kind.gt.json"; then
+      pass "generate: data/$kind is reproducible"
+    else
+      fail "generate: data/$kind is reproducible" "rc $rc or files differ"
+    fi
+  done
 fi
 
 echo "$passed passed, $failed failed"

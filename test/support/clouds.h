@@ -5,6 +5,7 @@
 
 #include <holes3d/core/types.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -113,6 +114,44 @@ inline Point_coordinates torus(std::size_t major_steps, std::size_t minor_steps,
     }
   }
   return points;
+}
+
+/// Points with their exact unit normals.
+struct Oriented_cloud
+{
+  Point_coordinates points;
+  std::vector<std::array<double, 3>> normals;
+};
+
+/// The top face of a plate (plane_with_holes, normals +z) with a bore of radius bore.radius
+/// drilled through it, seen from above: the bore's wall (rings spaced h, radial normals) down
+/// to `depth`, where the scan loses it. `dropouts` are discs of missing data on the face.
+/// `far_wall_only`: the view is tilted towards +x, so only the wall's far half (x < bore.x,
+/// facing the sensor) is seen; the boundary then runs round the top of the near half and the
+/// bottom of the far half.
+inline Oriented_cloud drilled_plate_scan(double side, double h, const Disc& bore, double depth,
+                                         const std::vector<Disc>& dropouts, std::uint64_t seed = 1,
+                                         bool far_wall_only = false)
+{
+  std::vector<Disc> removed = dropouts;
+  removed.push_back(bore);
+  Oriented_cloud cloud;
+  cloud.points = plane_with_holes(side, h, removed, seed);
+  cloud.normals.assign(cloud.points.size(), {0.0, 0.0, 1.0});
+  const auto ring = static_cast<std::size_t>(std::round(2 * pi * bore.radius / h));
+  const auto rings = static_cast<std::size_t>(std::round(depth / h));
+  for (std::size_t j = 1; j <= rings; ++j)
+    for (std::size_t i = 0; i < ring; ++i) {
+      // Alternate rings are offset by half a step, as a scan's rows would be.
+      const double t =
+          2 * pi * (static_cast<double>(i) + 0.5 * static_cast<double>(j % 2)) / double(ring);
+      if (far_wall_only && std::cos(t) > 0)
+        continue;
+      cloud.points.push_back({bore.x + bore.radius * std::cos(t),
+                              bore.y + bore.radius * std::sin(t), -static_cast<double>(j) * h});
+      cloud.normals.push_back({std::cos(t), std::sin(t), 0.0});
+    }
+  return cloud;
 }
 
 } // namespace holes3d::test

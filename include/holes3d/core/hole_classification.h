@@ -75,13 +75,16 @@ Dot_chain longest_cyclic_chain(const std::vector<bool>& flags);
 Hole_classification classify_dot_array(const std::vector<double>& dots,
                                        const Classification_options& options = {});
 
-/// The dot array of `loop` (point ids in loop order, at least 3) against the normal of its
-/// least-squares plane, with `normals` (one per point, any non-zero length), classified.
-/// \throws std::invalid_argument if the loop has fewer than 3 points, a vertex is not a point
+/// The dot array of `loop` (point ids in loop order, at least 3) against the normal of the
+/// hole's plane, with `normals` (one per point, any non-zero length), classified. The hole's
+/// plane is the least-squares plane of `plane_loop` when given (another loop around the same
+/// hole: its opening), else of `loop` itself (ALGORITHMS.md section 7).
+/// \throws std::invalid_argument if a loop has fewer than 3 points, a vertex is not a point
 ///         id, sizes differ or a normal is zero or not finite.
 Hole_classification classify_hole(const Point_coordinates& points, const Normal_vectors& normals,
                                   const std::vector<Point_id>& loop,
-                                  const Classification_options& options = {});
+                                  const Classification_options& options = {},
+                                  const std::vector<Point_id>* plane_loop = nullptr);
 
 } // namespace holes3d
 

@@ -56,8 +56,20 @@ enum class Boundary_kind {
   constricted
 };
 
+/// Whose least-squares plane is a hole's plane in the classification (section 7).
+enum class Hole_plane {
+  /// The reported boundary's own (ALGORITHMS.md, the thesis).
+  boundary,
+  /// The hole's opening: its constricted (else minimal) 1-cycle when that is closed and winds
+  /// around the reported boundary's axis, else the boundary's own. Where a scan sees into a
+  /// through-hole, the boundary follows the data down the wall on the far side and its own
+  /// plane tilts towards the wall; the tightest loop around the hole runs round its mouth.
+  opening
+};
+
 const char* to_string(Detection_method method);
 const char* to_string(Boundary_kind kind);
+const char* to_string(Hole_plane plane);
 
 /// Defaults differ from ALGORITHMS.md sections 0 and 4 where the data say so (doc/design.md,
 /// figures in doc/benchmarks.md): k = 24 (k = 12 leaves the criteria too noisy on random
@@ -74,6 +86,7 @@ struct Detection_options
   Reduction reduction = Reduction::optimised;
   /// Surface or physical from the dot array of each hole's reported boundary (section 7).
   Classification_options classification;
+  Hole_plane hole_plane = Hole_plane::opening;
   /// A loop is outer when its interior occupancy exceeds this (or the data lie inside it).
   double outer_occupancy = 0.5;
   /// Any other loop is a hole when its empty radius is at least this factor x the sampling
@@ -147,6 +160,10 @@ struct Detection
   std::vector<std::int32_t> loop_of_point;
   /// Stage name and seconds, in run order.
   std::vector<std::pair<std::string, double>> seconds;
+  /// What the user should know about this result, one sentence each: points without
+  /// neighbours, a cloud in several pieces, borders that close no loop, holes whose boundary is
+  /// open or whose type is unknown.
+  std::vector<std::string> warnings;
 };
 
 /// Runs the pipeline. `normals`, when given (one per point), are used instead of estimated ones.

@@ -1,0 +1,31 @@
+// Reading a detector's output files (../shared/eval/README.md): boundary.txt, one point index
+// per line, and loops.txt, one loop per line "TYPE i1 i2 ...". '#' starts a comment, blank lines
+// are skipped, indices may be separated by blanks or commas.
+#ifndef HOLES3D_CLI_DETECTION_FILES_H
+#define HOLES3D_CLI_DETECTION_FILES_H
+
+#include <holes3d/core/evaluation.h>
+#include <holes3d/core/types.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace holes3d::cli {
+
+/// The indices of a boundary file, ascending, duplicates removed (and reported in `warnings`).
+/// \throws holes3d::Input_error naming the file and line of a token that is not an integer
+///         index (a "12.0" is read as 12) or is outside [0, point_count).
+std::vector<Point_id> read_boundary_file(const std::string& path, std::size_t point_count,
+                                         std::vector<std::string>& warnings);
+
+/// The loops of a loops file. The type is case-insensitive; a closing repetition of the first
+/// index is dropped.
+/// \throws holes3d::Input_error for an unknown type, a bad index (as read_boundary_file) or a
+///         loop without indices.
+std::vector<Detected_loop> read_loops_file(const std::string& path, std::size_t point_count,
+                                           std::vector<std::string>& warnings);
+
+} // namespace holes3d::cli
+
+#endif // HOLES3D_CLI_DETECTION_FILES_H
