@@ -1,5 +1,6 @@
 // The one-call front end (detect_holes): hole types on whole clouds (ALGORITHMS.md section 7),
 // CGAL point ranges and kernels, user or estimated normals, the probability map, the report.
+#include <holes3d/core/synthetic_scenes.h>
 #include <holes3d/detect_holes.h>
 
 #include "support/clouds.h"
@@ -173,6 +174,30 @@ TEST_CASE("detect_holes: a bore seen at an angle is physical against its opening
   const Detection own_plane = detect_holes_in_coordinates(cloud.points, options, &cloud.normals);
   REQUIRE(own_plane.holes.size() == 2);
   CHECK(std::abs(bore_hole(own_plane).classification.hole_normal[2]) < 0.95);
+}
+
+TEST_CASE("detect_holes: the bore of a watertight plate is a physical hole without a rim",
+          "[detect_holes][classification]")
+{
+  // Every face sampled: no boundary, the bore is an H1 class whose tight loop may run along the
+  // crease at its mouth, where the normals are neither the face's nor the wall's. Uniform random
+  // sampling leaves sliver cycles of boundary points too: none may pass for an outer border.
+  const Scene scene = generate_scene(Scene_kind::plate_drilled_full);
+  REQUIRE(scene.holes.size() == 1);
+  const Scene_hole& bore_truth = scene.holes[0];
+  REQUIRE(std::abs(bore_truth.axis[2]) > 0.999);
+  const Detection detection = detect_holes_in_coordinates(scene.points);
+  std::size_t around_bore = 0;
+  for (const Detected_hole& hole : detection.holes)
+    if (std::abs(test::winding_number(scene.points, hole.boundary().vertices, bore_truth.center[0],
+                                      bore_truth.center[1])) == 1) {
+      ++around_bore;
+      CHECK(hole.rimless);
+      CHECK(hole.type == Loop_type::physical);
+    }
+  CHECK(around_bore == 1);
+  CHECK(std::none_of(detection.holes.begin(), detection.holes.end(),
+                     [](const Detected_hole& hole) { return hole.type == Loop_type::outer; }));
 }
 
 TEST_CASE("detect_holes: every range and kernel gives what the coordinates give", "[detect_holes]")

@@ -158,7 +158,12 @@ enum class Loop_verdict { hole, outer, no_gap };
 Loop_verdict judge(const Loop_metrics& metrics, const Detection_options& options,
                    double irregularity, double local_spacing)
 {
-  if (metrics.interior_occupancy > options.outer_occupancy || metrics.data_side > 0.5)
+  // A border around data encloses at least a strip of data half a spacing wide (its length x
+  // spacing / 4: thinner than the sampling resolves); a zigzag across a rim band or a noise
+  // cycle encloses next to nothing, and its one or two interior points fill that.
+  const bool encloses_area = 4 * metrics.area >= metrics.length * local_spacing;
+  if (encloses_area &&
+      (metrics.interior_occupancy > options.outer_occupancy || metrics.data_side > 0.5))
     return Loop_verdict::outer;
   // A sliver, or a gap of the sampling itself: random sampling leaves empty circles of about
   // one r_p, a mesh's vertices none; how wide they get grows with the irregularity.
@@ -589,8 +594,10 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
         points, detection.normals, hole.boundary().vertices, options.classification,
         options.hole_plane == Hole_plane::opening ? opening_of(hole, points, 2 * spacing)
                                                   : nullptr);
+    // A hole without a rim is surrounded by surface: a through-hole by definition (section 7's
+    // physical), whatever the normals along a loop that may run over a crease.
     if (hole.type != Loop_type::outer)
-      hole.type = hole.classification.type;
+      hole.type = hole.rimless ? Loop_type::physical : hole.classification.type;
   }
   std::sort(holes.begin(), holes.end(), [](const Detected_hole& a, const Detected_hole& b) {
     const auto& va = a.boundary().vertices;

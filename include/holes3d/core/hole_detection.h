@@ -115,7 +115,8 @@ struct Hole_boundary
 
 struct Detected_hole
 {
-  /// `outer` for a border around data; otherwise the classification's type.
+  /// `outer` for a border around data, `physical` for a rimless hole; otherwise the
+  /// classification's type.
   Loop_type type = Loop_type::unknown;
   /// The dot array and chains of the reported boundary (also computed for outer borders).
   Hole_classification classification;
