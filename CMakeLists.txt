@@ -41,23 +41,13 @@ if(HOLES3D_SANITIZE)
   target_compile_options(holes3d_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
-# The compiled core: ids and doubles in, ids and doubles out; CGAL stays inside the sources.
-add_library(holes3d
-  src/core/neighborhood_graph.cpp
-  src/core/rips_complex_2.cpp
-  src/core/persistence.cpp
-  src/core/topological_boundary.cpp
-  src/core/io.cpp
-  src/core/normals.cpp
-  src/core/boundary_criteria.cpp
-  src/core/boundary_graph.cpp
-  src/core/loop_extraction.cpp
-  src/core/loop_metrics.cpp
-  src/core/hole_classification.cpp
-  src/core/hole_detection.cpp
-  src/core/evaluation.cpp
-  src/core/synthetic_scenes.cpp
-)
+# Three libraries, each linking only the ones before it:
+# holes3d     the algorithm (installed): ids and doubles in, ids and doubles out;
+# holes3d_io  reading point clouds and writing PLY (installed);
+# holes3d_tools (tools/) the benchmarking tools: scorer, scene generator, ground truth,
+#             reference meshes; used by the CLI's evaluate and generate, never installed.
+file(GLOB HOLES3D_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+add_library(holes3d ${HOLES3D_CORE_SOURCES})
 add_library(holes3d::holes3d ALIAS holes3d)
 target_include_directories(holes3d PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -65,6 +55,14 @@ target_include_directories(holes3d PUBLIC
 target_link_libraries(holes3d PUBLIC CGAL::CGAL CGAL::TBB_support CGAL::Eigen3_support
                               PRIVATE $<BUILD_INTERFACE:holes3d_warnings>)
 set_target_properties(holes3d PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB HOLES3D_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+add_library(holes3d_io ${HOLES3D_IO_SOURCES})
+add_library(holes3d::io ALIAS holes3d_io)
+target_link_libraries(holes3d_io PUBLIC holes3d PRIVATE $<BUILD_INTERFACE:holes3d_warnings>)
+set_target_properties(holes3d_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io)
+
+add_subdirectory(tools)
 
 add_subdirectory(src/cli)
 
@@ -88,7 +86,7 @@ endif()
 # Installed CMake package: find_package(holes3d) gives holes3d::holes3d.
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/holes3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS holes3d EXPORT holes3dTargets
+install(TARGETS holes3d holes3d_io EXPORT holes3dTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT holes3dTargets NAMESPACE holes3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/holes3d)

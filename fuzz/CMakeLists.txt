@@ -13,12 +13,14 @@ endif()
 set(HOLES3D_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all
                             -fno-omit-frame-pointer)
 # The library gets coverage instrumentation; each target links libFuzzer's main.
-target_compile_options(holes3d PRIVATE -fsanitize=fuzzer-no-link ${HOLES3D_FUZZ_SANITIZERS})
+foreach(library holes3d holes3d_io)
+  target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${HOLES3D_FUZZ_SANITIZERS})
+endforeach()
 target_link_options(holes3d INTERFACE -fsanitize=address,undefined)
 
 function(holes3d_add_fuzzer name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE holes3d holes3d_warnings)
+  target_link_libraries(${name} PRIVATE holes3d holes3d_io holes3d_warnings)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${HOLES3D_FUZZ_SANITIZERS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_compile_definitions(${name} PRIVATE ${ARGN})

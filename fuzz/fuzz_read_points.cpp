@@ -1,7 +1,7 @@
 // libFuzzer target: the bytes as a point cloud file of one format (HOLES3D_FUZZ_EXTENSION, with
 // the dot). An Input_error is the expected answer to bad bytes; a crash, a sanitizer report,
 // any other exception, or a cloud that breaks the readers' promises is a finding.
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <cmath>
 #include <cstdint>

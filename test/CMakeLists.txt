@@ -5,7 +5,7 @@ include(Catch)
 file(GLOB HOLES3D_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(holes3d_tests main.cpp ${HOLES3D_TEST_SOURCES})
 target_include_directories(holes3d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(holes3d_tests PRIVATE holes3d holes3d_warnings Catch2::Catch2)
+target_link_libraries(holes3d_tests PRIVATE holes3d holes3d_io holes3d_tools holes3d_warnings Catch2::Catch2)
 # GUDHI is the oracle for Betti numbers; header-only, found as a system include.
 find_path(GUDHI_INCLUDE_DIR gudhi/Simplex_tree.h)
 if(NOT GUDHI_INCLUDE_DIR)

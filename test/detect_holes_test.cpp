@@ -1,6 +1,6 @@
 // The one-call front end (detect_holes): hole types on whole clouds (ALGORITHMS.md section 7),
 // CGAL point ranges and kernels, user or estimated normals, the probability map, the report.
-#include <holes3d/core/synthetic_scenes.h>
+#include <holes3d/tools/synthetic_scenes.h>
 #include <holes3d/detect_holes.h>
 
 #include "support/clouds.h"
@@ -21,6 +21,7 @@
 #include <vector>
 
 using namespace holes3d;
+using namespace holes3d::tools;
 
 namespace {
 

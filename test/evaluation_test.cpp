@@ -1,7 +1,7 @@
 // The holebench scores on hand-made detections of a unit grid with two square holes, whose
 // values follow from counting grid points: perfect, empty, everything, a shifted loop, a loop
 // over two holes, open loops, votes and a hole given by its axis only.
-#include <holes3d/core/evaluation.h>
+#include <holes3d/tools/evaluation.h>
 
 #include <catch2/catch.hpp>
 
@@ -12,6 +12,7 @@
 #include <vector>
 
 using namespace holes3d;
+using namespace holes3d::tools;
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include <holes3d/core/synthetic_scenes.h>
+#include <holes3d/tools/synthetic_scenes.h>
 
 #include <catch2/catch.hpp>
 
@@ -14,6 +14,7 @@
 #include <vector>
 
 using namespace holes3d;
+using namespace holes3d::tools;
 
 namespace {
 

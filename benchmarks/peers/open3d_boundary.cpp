@@ -8,7 +8,7 @@
 // 8 median nearest-neighbour spacings so that, on these surface samplings (24 neighbours lie
 // within about 3 spacings on a grid, 5.5 on uniform random samples), the 24 neighbours are the
 // binding limit and the search matches PCL's k-nearest one. The spacing estimate is timed too.
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <open3d/core/Tensor.h>
 #include <open3d/core/nns/NearestNeighborSearch.h>

@@ -3,7 +3,7 @@
 // both over the k = 24 nearest neighbours (the k holes3d detect uses), writing the boundary
 // points' 0-based indices one per line and one JSON line with the time on stdout.
 //   pcl_boundary CLOUD BOUNDARY.txt
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <pcl/features/boundary.h>
 #include <pcl/features/normal_3d.h>

@@ -6,7 +6,7 @@
 
 #include "arguments.h"
 
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <cmath>
 #include <cstdio>

@@ -5,7 +5,7 @@
 
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/types.h>
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <string>
 

@@ -2,18 +2,20 @@
 
 #include "arguments.h"
 #include "cloud_input.h"
-#include "detection_files.h"
-#include "evaluation_report.h"
-#include "ground_truth.h"
-#include "reference_mesh.h"
+#include <holes3d/tools/detection_files.h>
+#include <holes3d/tools/evaluation_report.h>
+#include <holes3d/tools/ground_truth.h>
+#include <holes3d/tools/reference_mesh.h>
 
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <filesystem>
 #include <iostream>
 #include <optional>
 
 namespace holes3d::cli {
+
+using namespace holes3d::tools;
 
 namespace {
 

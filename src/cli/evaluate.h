@@ -4,7 +4,7 @@
 #ifndef HOLES3D_CLI_EVALUATE_H
 #define HOLES3D_CLI_EVALUATE_H
 
-#include <holes3d/core/evaluation.h>
+#include <holes3d/tools/evaluation.h>
 #include <holes3d/core/hole_detection.h>
 
 #include <cstddef>
@@ -24,7 +24,7 @@ struct Evaluate_options
   std::size_t samples = 0;
   /// The detection run on the reference cloud (neighborhood.epsilon 0: the default radius).
   Detection_options detection;
-  Evaluation_options evaluation;
+  tools::Evaluation_options evaluation;
   bool quiet = false;
 };
 

@@ -12,6 +12,8 @@
 
 namespace holes3d::cli {
 
+using namespace holes3d::tools;
+
 namespace {
 
 const std::vector<Detection_method> methods = {

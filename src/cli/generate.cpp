@@ -3,7 +3,7 @@
 #include "arguments.h"
 #include "output_file.h"
 
-#include <holes3d/core/synthetic_scenes.h>
+#include <holes3d/tools/synthetic_scenes.h>
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +20,8 @@
 #include <vector>
 
 namespace holes3d::cli {
+
+using namespace holes3d::tools;
 
 namespace {
 

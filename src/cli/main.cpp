@@ -8,7 +8,7 @@
 #include "interruption.h"
 #include "run.h"
 
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <CLI/CLI.hpp>
 

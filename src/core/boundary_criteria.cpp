@@ -1,7 +1,7 @@
 #include <holes3d/core/boundary_criteria.h>
 
 #include "parallel_for.h"
-#include "vector_3.h"
+#include <holes3d/internal/vector_3.h>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>

@@ -8,8 +8,8 @@
 // never a triangle beside it.
 #include <holes3d/core/boundary_graph.h>
 
-#include "disjoint_sets.h"
-#include "vector_3.h"
+#include <holes3d/internal/disjoint_sets.h>
+#include <holes3d/internal/vector_3.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The dot array of a loop and its longest cyclic chains (thesis Algorithm 4-1, made cyclic).
 #include <holes3d/core/hole_classification.h>
 
-#include "plane_projection.h"
+#include <holes3d/internal/plane_projection.h>
 
 #include <cmath>
 #include <stdexcept>

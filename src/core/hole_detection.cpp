@@ -9,9 +9,9 @@
 #include <holes3d/core/rips_complex_2.h>
 #include <holes3d/core/topological_boundary.h>
 
-#include "disjoint_sets.h"
-#include "plane_projection.h"
-#include "vector_3.h"
+#include <holes3d/internal/disjoint_sets.h>
+#include <holes3d/internal/plane_projection.h>
+#include <holes3d/internal/vector_3.h>
 
 #include <algorithm>
 #include <chrono>

@@ -1,7 +1,7 @@
 // Per-loop metrics (ALGORITHMS.md section 6) on the loop's least-squares plane.
 #include <holes3d/core/loop_metrics.h>
 
-#include "plane_projection.h"
+#include <holes3d/internal/plane_projection.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
 

@@ -1,7 +1,7 @@
 #include <holes3d/core/neighborhood_graph.h>
 
 #include "parallel_for.h"
-#include "vector_3.h"
+#include <holes3d/internal/vector_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Fuzzy_sphere.h>

@@ -22,9 +22,9 @@
 // exactly when c is inside the polygon.
 #include <holes3d/core/topological_boundary.h>
 
-#include "disjoint_sets.h"
+#include <holes3d/internal/disjoint_sets.h>
 #include "parallel_for.h"
-#include "plane_projection.h"
+#include <holes3d/internal/plane_projection.h>
 #include "tree_path.h"
 
 #ifdef CGAL_LINKED_WITH_TBB

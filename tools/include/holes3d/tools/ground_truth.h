@@ -1,14 +1,14 @@
 // Reading a holebench ground-truth file (NAME.gt.json, format "holebench-gt/1", described in
 // ../shared/eval/README.md) into the core's Ground_truth.
-#ifndef HOLES3D_CLI_GROUND_TRUTH_H
-#define HOLES3D_CLI_GROUND_TRUTH_H
+#ifndef HOLES3D_TOOLS_GROUND_TRUTH_H
+#define HOLES3D_TOOLS_GROUND_TRUTH_H
 
-#include <holes3d/core/evaluation.h>
+#include <holes3d/tools/evaluation.h>
 
 #include <cstddef>
 #include <string>
 
-namespace holes3d::cli {
+namespace holes3d::tools {
 
 struct Ground_truth_file
 {
@@ -28,6 +28,6 @@ Ground_truth_file read_ground_truth(const std::string& path);
 /// \returns false when `name` is none of them.
 bool parse_loop_type(const std::string& name, Loop_type& type);
 
-} // namespace holes3d::cli
+} // namespace holes3d::tools
 
-#endif // HOLES3D_CLI_GROUND_TRUTH_H
+#endif // HOLES3D_TOOLS_GROUND_TRUTH_H

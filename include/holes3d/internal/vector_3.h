@@ -1,6 +1,6 @@
 // Arithmetic on coordinate triples, shared by the core's sources.
-#ifndef HOLES3D_SRC_CORE_VECTOR_3_H
-#define HOLES3D_SRC_CORE_VECTOR_3_H
+#ifndef HOLES3D_INTERNAL_VECTOR_3_H
+#define HOLES3D_INTERNAL_VECTOR_3_H
 
 #include <array>
 #include <cmath>
@@ -38,4 +38,4 @@ inline Vector_3 normalized(const Vector_3& a)
 
 } // namespace holes3d::internal
 
-#endif // HOLES3D_SRC_CORE_VECTOR_3_H
+#endif // HOLES3D_INTERNAL_VECTOR_3_H

@@ -1,4 +1,4 @@
-#include "evaluation_report.h"
+#include <holes3d/tools/evaluation_report.h>
 
 #include <nlohmann/json.hpp>
 
@@ -7,7 +7,7 @@
 #include <optional>
 #include <sstream>
 
-namespace holes3d::cli {
+namespace holes3d::tools {
 
 namespace {
 
@@ -227,4 +227,4 @@ std::string evaluation_text(const Ground_truth& ground_truth, const Evaluation& 
   return out.str();
 }
 
-} // namespace holes3d::cli
+} // namespace holes3d::tools

@@ -1,8 +1,8 @@
-#include "ground_truth.h"
+#include <holes3d/tools/ground_truth.h>
 
-#include "input_file.h"
+#include <holes3d/io/input_file.h>
 
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <nlohmann/json.hpp>
 
@@ -14,7 +14,7 @@
 #include <set>
 #include <sstream>
 
-namespace holes3d::cli {
+namespace holes3d::tools {
 
 namespace {
 
@@ -236,4 +236,4 @@ Ground_truth_file read_ground_truth(const std::string& path)
   return file;
 }
 
-} // namespace holes3d::cli
+} // namespace holes3d::tools

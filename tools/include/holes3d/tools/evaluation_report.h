@@ -1,15 +1,15 @@
 // What evaluate prints: a table for a person (stderr) and one JSON line whose keys are those of
 // ../shared/eval/score.py's summary, so the two can be compared.
-#ifndef HOLES3D_CLI_EVALUATION_REPORT_H
-#define HOLES3D_CLI_EVALUATION_REPORT_H
+#ifndef HOLES3D_TOOLS_EVALUATION_REPORT_H
+#define HOLES3D_TOOLS_EVALUATION_REPORT_H
 
-#include <holes3d/core/evaluation.h>
+#include <holes3d/tools/evaluation.h>
 
 #include <string>
 #include <utility>
 #include <vector>
 
-namespace holes3d::cli {
+namespace holes3d::tools {
 
 /// One line, no newline: scene n_points spacing_median_nn tol adj_tol match_frac
 /// [boundary_source] boundary{...} holes{...} classification{...} closure{...} per_hole[...]
@@ -23,6 +23,6 @@ std::string evaluation_json_line(const Ground_truth& ground_truth, const Evaluat
 std::string evaluation_text(const Ground_truth& ground_truth, const Evaluation& evaluation,
                             const std::vector<std::string>& warnings);
 
-} // namespace holes3d::cli
+} // namespace holes3d::tools
 
-#endif // HOLES3D_CLI_EVALUATION_REPORT_H
+#endif // HOLES3D_TOOLS_EVALUATION_REPORT_H

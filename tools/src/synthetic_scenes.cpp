@@ -1,6 +1,6 @@
-#include <holes3d/core/synthetic_scenes.h>
+#include <holes3d/tools/synthetic_scenes.h>
 
-#include "vector_3.h"
+#include <holes3d/internal/vector_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include <unordered_map>
 #include <utility>
 
-namespace holes3d {
+namespace holes3d::tools {
 
 namespace {
 
@@ -898,4 +898,4 @@ Scene generate_scene(Scene_kind kind, const Scene_options& options)
   return scene;
 }
 
-} // namespace holes3d
+} // namespace holes3d::tools

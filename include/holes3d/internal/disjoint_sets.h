@@ -1,6 +1,6 @@
 // Union-find whose roots do not depend on the order of the unions.
-#ifndef HOLES3D_SRC_CORE_DISJOINT_SETS_H
-#define HOLES3D_SRC_CORE_DISJOINT_SETS_H
+#ifndef HOLES3D_INTERNAL_DISJOINT_SETS_H
+#define HOLES3D_INTERNAL_DISJOINT_SETS_H
 
 #include <algorithm>
 #include <cstddef>
@@ -37,4 +37,4 @@ private:
 
 } // namespace holes3d::internal
 
-#endif // HOLES3D_SRC_CORE_DISJOINT_SETS_H
+#endif // HOLES3D_INTERNAL_DISJOINT_SETS_H

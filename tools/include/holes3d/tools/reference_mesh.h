@@ -1,17 +1,17 @@
 // A reference mesh as a scene with ground truth: the cloud is its vertices or uniform samples of
 // its faces, and each border cycle of the mesh is one hole (or the outer border of an open
 // surface).
-#ifndef HOLES3D_CLI_REFERENCE_MESH_H
-#define HOLES3D_CLI_REFERENCE_MESH_H
+#ifndef HOLES3D_TOOLS_REFERENCE_MESH_H
+#define HOLES3D_TOOLS_REFERENCE_MESH_H
 
-#include <holes3d/core/evaluation.h>
+#include <holes3d/tools/evaluation.h>
 #include <holes3d/core/types.h>
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
-namespace holes3d::cli {
+namespace holes3d::tools {
 
 struct Reference_scene
 {
@@ -31,6 +31,6 @@ struct Reference_scene
 /// \throws holes3d::Input_error if the file cannot be read, is empty or not a triangle mesh.
 Reference_scene read_reference_scene(const std::string& path, std::size_t samples);
 
-} // namespace holes3d::cli
+} // namespace holes3d::tools
 
-#endif // HOLES3D_CLI_REFERENCE_MESH_H
+#endif // HOLES3D_TOOLS_REFERENCE_MESH_H

@@ -1,5 +1,5 @@
 // Scores of a detection against ground truth (the holebench definitions, ../shared/eval/README.md).
-#include <holes3d/core/evaluation.h>
+#include <holes3d/tools/evaluation.h>
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace holes3d {
+namespace holes3d::tools {
 
 namespace {
 
@@ -609,4 +609,4 @@ Evaluation evaluate_detection(const Point_coordinates& points, const Ground_trut
   return result;
 }
 
-} // namespace holes3d
+} // namespace holes3d::tools

@@ -1,11 +1,11 @@
-#include "input_file.h"
+#include <holes3d/io/input_file.h>
 
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <filesystem>
 #include <system_error>
 
-namespace holes3d::cli {
+namespace holes3d {
 
 std::ifstream open_input_file(const std::string& path)
 {
@@ -20,4 +20,4 @@ std::ifstream open_input_file(const std::string& path)
   return in;
 }
 
-} // namespace holes3d::cli
+} // namespace holes3d

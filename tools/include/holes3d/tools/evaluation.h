@@ -3,8 +3,8 @@
 // (../shared/eval/README.md): tolerance 2 x the median nearest-neighbour spacing, a loop matches a
 // hole when 60 % of its points lie near the hole's rim (or when it winds once around the axis
 // of a hole given by an axis only).
-#ifndef HOLES3D_CORE_EVALUATION_H
-#define HOLES3D_CORE_EVALUATION_H
+#ifndef HOLES3D_TOOLS_EVALUATION_H
+#define HOLES3D_TOOLS_EVALUATION_H
 
 #include <holes3d/core/hole_classification.h>
 #include <holes3d/core/types.h>
@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-namespace holes3d {
+namespace holes3d::tools {
 
 /// What a ground-truth rim is for the boundary-point scores.
 enum class Rim_role {
@@ -212,6 +212,6 @@ Evaluation evaluate_detection(const Point_coordinates& points, const Ground_trut
                               const std::optional<std::vector<Detected_loop>>& loops,
                               const Evaluation_options& options = {});
 
-} // namespace holes3d
+} // namespace holes3d::tools
 
-#endif // HOLES3D_CORE_EVALUATION_H
+#endif // HOLES3D_TOOLS_EVALUATION_H

@@ -1,7 +1,7 @@
-#include "reference_mesh.h"
+#include <holes3d/tools/reference_mesh.h>
 
 #include <holes3d/core/hole_classification.h>
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -23,7 +23,7 @@
 #include <limits>
 #include <queue>
 
-namespace holes3d::cli {
+namespace holes3d::tools {
 
 namespace {
 
@@ -332,4 +332,4 @@ Reference_scene read_reference_scene(const std::string& path, std::size_t sample
   return scene;
 }
 
-} // namespace holes3d::cli
+} // namespace holes3d::tools

@@ -1,4 +1,4 @@
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <CGAL/IO/read_ply_points.h>
 #include <CGAL/property_map.h>

@@ -1,17 +1,17 @@
 // Reading a detector's output files (../shared/eval/README.md): boundary.txt, one point index
 // per line, and loops.txt, one loop per line "TYPE i1 i2 ...". '#' starts a comment, blank lines
 // are skipped, indices may be separated by blanks or commas.
-#ifndef HOLES3D_CLI_DETECTION_FILES_H
-#define HOLES3D_CLI_DETECTION_FILES_H
+#ifndef HOLES3D_TOOLS_DETECTION_FILES_H
+#define HOLES3D_TOOLS_DETECTION_FILES_H
 
-#include <holes3d/core/evaluation.h>
+#include <holes3d/tools/evaluation.h>
 #include <holes3d/core/types.h>
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
-namespace holes3d::cli {
+namespace holes3d::tools {
 
 /// The indices of a boundary file, ascending, duplicates removed (and reported in `warnings`).
 /// \throws holes3d::Input_error naming the file and line of a token that is not an integer
@@ -26,6 +26,6 @@ std::vector<Point_id> read_boundary_file(const std::string& path, std::size_t po
 std::vector<Detected_loop> read_loops_file(const std::string& path, std::size_t point_count,
                                            std::vector<std::string>& warnings);
 
-} // namespace holes3d::cli
+} // namespace holes3d::tools
 
-#endif // HOLES3D_CLI_DETECTION_FILES_H
+#endif // HOLES3D_TOOLS_DETECTION_FILES_H

@@ -1,6 +1,6 @@
 // Reading point clouds from PLY, XYZ and OFF files, with the checks CGAL's lax readers leave out.
-#ifndef HOLES3D_IO_H
-#define HOLES3D_IO_H
+#ifndef HOLES3D_IO_READ_POINT_CLOUD_H
+#define HOLES3D_IO_READ_POINT_CLOUD_H
 
 #include <holes3d/core/normals.h>
 #include <holes3d/core/types.h>
@@ -62,4 +62,4 @@ Point_cloud read_point_cloud(const std::string& path);
 
 } // namespace holes3d
 
-#endif // HOLES3D_IO_H
+#endif // HOLES3D_IO_READ_POINT_CLOUD_H

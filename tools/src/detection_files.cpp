@@ -1,15 +1,15 @@
-#include "detection_files.h"
+#include <holes3d/tools/detection_files.h>
 
-#include "ground_truth.h"
-#include "input_file.h"
+#include <holes3d/tools/ground_truth.h>
+#include <holes3d/io/input_file.h>
 
-#include <holes3d/io.h>
+#include <holes3d/io/read_point_cloud.h>
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 
-namespace holes3d::cli {
+namespace holes3d::tools {
 
 namespace {
 
@@ -126,4 +126,4 @@ std::vector<Detected_loop> read_loops_file(const std::string& path, std::size_t 
   return loops;
 }
 
-} // namespace holes3d::cli
+} // namespace holes3d::tools

@@ -2,10 +2,10 @@
 // proportional), one-sided scans, noise along the normal, shuffled point order, and per hole its
 // rim points (the samples near the true rim curve), centre, axis and type. The ground truth
 // follows the holebench format (../shared/eval/README.md, "holebench-gt/1").
-#ifndef HOLES3D_CORE_SYNTHETIC_SCENES_H
-#define HOLES3D_CORE_SYNTHETIC_SCENES_H
+#ifndef HOLES3D_TOOLS_SYNTHETIC_SCENES_H
+#define HOLES3D_TOOLS_SYNTHETIC_SCENES_H
 
-#include <holes3d/core/evaluation.h>
+#include <holes3d/tools/evaluation.h>
 #include <holes3d/core/hole_classification.h>
 #include <holes3d/core/types.h>
 
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace holes3d {
+namespace holes3d::tools {
 
 enum class Scene_kind {
   /// A 2 x 2 square with four missing-data holes (three circles, one square).
@@ -128,6 +128,6 @@ struct Scene
 ///         maximum_scene_points] (and not 0) or options.noise is not in [0, maximum_scene_noise].
 Scene generate_scene(Scene_kind kind, const Scene_options& options = {});
 
-} // namespace holes3d
+} // namespace holes3d::tools
 
-#endif // HOLES3D_CORE_SYNTHETIC_SCENES_H
+#endif // HOLES3D_TOOLS_SYNTHETIC_SCENES_H

@@ -1,12 +1,12 @@
 // Planes through point sets and exact tests on their projections, shared by the topological
 // boundary (ALGORITHMS.md 3.6) and the loop metrics (section 6): the least-squares plane with a
 // canonical frame, the half-open ray-crossing rule, and an even-odd polygon.
-#ifndef HOLES3D_SRC_CORE_PLANE_PROJECTION_H
-#define HOLES3D_SRC_CORE_PLANE_PROJECTION_H
+#ifndef HOLES3D_INTERNAL_PLANE_PROJECTION_H
+#define HOLES3D_INTERNAL_PLANE_PROJECTION_H
 
 #include <holes3d/core/types.h>
 
-#include "vector_3.h"
+#include <holes3d/internal/vector_3.h>
 
 #include <CGAL/Eigen_diagonalize_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -191,4 +191,4 @@ private:
 
 } // namespace holes3d::internal
 
-#endif // HOLES3D_SRC_CORE_PLANE_PROJECTION_H
+#endif // HOLES3D_INTERNAL_PLANE_PROJECTION_H
