@@ -2,6 +2,7 @@
 // values follow from counting grid points: perfect, empty, everything, a shifted loop, a loop
 // over two holes, open loops, votes and a hole given by its axis only.
 #include <holes3d/tools/evaluation.h>
+#include <holes3d/core/spacing.h>
 
 #include <catch2/catch.hpp>
 

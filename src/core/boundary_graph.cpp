@@ -101,7 +101,7 @@ Boundary_graph::Boundary_graph(std::size_t number_of_points, std::vector<Boundar
     std::sort(targets_.begin() + static_cast<std::ptrdiff_t>(offsets_[p]),
               targets_.begin() + static_cast<std::ptrdiff_t>(offsets_[p + 1]));
   // A component holds a cycle iff it has at least as many edges as vertices.
-  Disjoint_sets components(number_of_points);
+  Disjoint_sets<> components(number_of_points);
   for (const Boundary_edge& edge : edges_)
     components.unite(edge.u, edge.v);
   std::vector<std::size_t> edge_count(number_of_points, 0), vertex_count(number_of_points, 0);
@@ -183,7 +183,7 @@ Boundary_graph build_boundary_graph(const Point_coordinates& points,
     return static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), p) -
                                       vertices.begin());
   };
-  Disjoint_sets components(vertices.size());
+  Disjoint_sets<> components(vertices.size());
   Growing_graph kept_graph(vertices.size());
   std::vector<Boundary_edge> kept;
   for (Boundary_edge edge : eligible) {

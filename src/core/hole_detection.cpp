@@ -12,6 +12,7 @@
 #include <holes3d/internal/disjoint_sets.h>
 #include <holes3d/internal/plane_projection.h>
 #include <holes3d/internal/vector_3.h>
+#include <holes3d/internal/winding.h>
 
 #include <algorithm>
 #include <chrono>
@@ -65,6 +66,7 @@ const char* to_string(Boundary_kind kind)
 
 namespace {
 
+using internal::Vector_3;
 constexpr std::int32_t no_loop = -1;
 
 /// Records the stages' durations and announces each start.
@@ -198,7 +200,7 @@ std::vector<std::size_t> group_overlapping(const std::vector<Hole_boundary>& bou
   const auto loops = [&boundaries](std::size_t i) -> const std::vector<Point_id>& {
     return boundaries[i].vertices;
   };
-  internal::Disjoint_sets groups(boundaries.size());
+  internal::Disjoint_sets<> groups(boundaries.size());
   std::vector<std::vector<std::uint32_t>> loops_at(n);
   for (std::size_t i = 0; i < boundaries.size(); ++i)
     for (Point_id p : loops(i))
@@ -251,15 +253,15 @@ bool winds_around_axis(const std::vector<Point_id>& cycle, const std::vector<Poi
     const internal::Point_2 q = frame.project(points[p]);
     radius = std::max(radius, std::hypot(q.x(), q.y()));
   }
-  double turned = 0;
-  for (std::size_t i = 0; i < cycle.size(); ++i) {
-    const internal::Point_2 a = frame.project(points[cycle[i]]);
-    const internal::Point_2 b = frame.project(points[cycle[(i + 1) % cycle.size()]]);
+  for (Point_id p : cycle) {
+    const internal::Point_2 a = frame.project(points[p]);
     if (std::hypot(a.x(), a.y()) > radius + margin)
       return false;
-    turned += std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y());
   }
-  return std::lround(std::abs(turned) / (2 * 3.14159265358979323846)) == 1;
+  const double turns = internal::turns_around_axis(
+      cycle.size(), [&](std::size_t i) -> const Vector_3& { return points[cycle[i]]; },
+      frame.origin, frame.normal);
+  return std::lround(std::abs(turns)) == 1;
 }
 
 /// The hole's opening (see Hole_plane::opening), or null when the reported boundary is a

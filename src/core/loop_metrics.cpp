@@ -2,8 +2,7 @@
 #include <holes3d/core/loop_metrics.h>
 
 #include <holes3d/internal/plane_projection.h>
-
-#include <CGAL/Delaunay_triangulation_2.h>
+#include <holes3d/internal/surface_patch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,66 +28,6 @@ double twice_signed_area(const std::vector<Point_2>& polygon)
     sum += a.x() * b.y() - a.y() * b.x();
   }
   return sum;
-}
-
-/// The fraction of cells (side 2 x spacing, fewer and larger when the polygon is huge) centred
-/// inside the polygon that hold an interior point.
-double occupancy(const Polygon_2& polygon, const std::vector<Point_2>& vertices,
-                 const std::vector<Point_2>& interior, double spacing)
-{
-  double x_min = vertices[0].x(), x_max = x_min, y_min = vertices[0].y(), y_max = y_min;
-  for (const Point_2& v : vertices) {
-    x_min = std::min(x_min, v.x());
-    x_max = std::max(x_max, v.x());
-    y_min = std::min(y_min, v.y());
-    y_max = std::max(y_max, v.y());
-  }
-  constexpr double max_cells = 4e6;
-  double cell = 2 * spacing;
-  const double area = (x_max - x_min) * (y_max - y_min);
-  if (area / (cell * cell) > max_cells)
-    cell = std::sqrt(area / max_cells);
-  const auto nx = static_cast<std::size_t>(std::floor((x_max - x_min) / cell)) + 1;
-  const auto ny = static_cast<std::size_t>(std::floor((y_max - y_min) / cell)) + 1;
-  std::vector<char> occupied(nx * ny, 0);
-  for (const Point_2& q : interior) {
-    const auto ix = static_cast<std::size_t>(std::floor((q.x() - x_min) / cell));
-    const auto iy = static_cast<std::size_t>(std::floor((q.y() - y_min) / cell));
-    if (ix < nx && iy < ny)
-      occupied[iy * nx + ix] = 1;
-  }
-  std::size_t inside = 0, full = 0;
-  for (std::size_t iy = 0; iy < ny; ++iy)
-    for (std::size_t ix = 0; ix < nx; ++ix)
-      if (polygon.has_odd_crossings(
-              Point_2(x_min + (double(ix) + 0.5) * cell, y_min + (double(iy) + 0.5) * cell))) {
-        ++inside;
-        full += occupied[iy * nx + ix];
-      }
-  if (inside == 0)
-    return interior.empty() ? 0 : 1;
-  return double(full) / double(inside);
-}
-
-/// The largest circle centred inside the polygon and empty of the sites: local maxima of the
-/// distance to a finite set are Voronoi vertices, the circumcentres of Delaunay faces.
-double largest_empty_radius(const Polygon_2& polygon, const std::vector<Point_2>& sites)
-{
-  const CGAL::Delaunay_triangulation_2<internal::Kernel> triangulation(sites.begin(), sites.end());
-  double best = 0;
-  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end();
-       ++face) {
-    const Point_2& a = face->vertex(0)->point();
-    const Point_2& b = face->vertex(1)->point();
-    const Point_2& c = face->vertex(2)->point();
-    if (CGAL::collinear(a, b, c))
-      continue;
-    const Point_2 centre = CGAL::circumcenter(a, b, c);
-    const double radius = std::sqrt(CGAL::squared_distance(centre, a));
-    if (radius > best && polygon.has_odd_crossings(centre))
-      best = radius;
-  }
-  return best;
 }
 
 void check_positive(double value, const char* name)
@@ -183,28 +122,19 @@ Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_gr
   metrics.data_side_spread /= double(m);
 
   // The patch the loop bounds: reached from the loop through points projecting inside.
-  std::vector<char> visited(n, 0);
-  std::vector<Point_id> queue(loop.begin(), loop.end());
-  for (Point_id p : loop)
-    visited[p] = 1;
-  std::vector<Point_2> interior;
-  for (std::size_t head = 0; head < queue.size(); ++head)
-    for (Point_id q : graph.neighbors(queue[head])) {
-      if (visited[q])
-        continue;
-      visited[q] = 1;
-      const Point_2 x = frame.project(points[q]);
-      if (!polygon.contains(x))
-        continue;
-      interior.push_back(x);
-      queue.push_back(q);
-    }
+  internal::Point_marks marks(n);
+  internal::Projected_points patch = internal::grow_patch(
+      points, loop, frame, polygon, [&graph](Point_id p) { return graph.neighbors(p); }, marks);
+  const std::vector<Point_2> interior(patch.positions.begin() + static_cast<std::ptrdiff_t>(m),
+                                      patch.positions.end());
   metrics.interior_points = interior.size();
-  metrics.interior_occupancy = occupancy(polygon, projected, interior, spacing);
+  metrics.interior_occupancy = internal::occupancy(polygon, interior, 2 * spacing);
+  metrics.centre = frame.origin;
   if (metrics.interior_occupancy <= 0.5) {
-    std::vector<Point_2> sites = projected;
-    sites.insert(sites.end(), interior.begin(), interior.end());
-    metrics.empty_radius = largest_empty_radius(polygon, sites);
+    const internal::Empty_circle circle = internal::largest_empty_circle(patch.positions, polygon);
+    metrics.empty_radius = circle.radius;
+    if (circle.radius > 0)
+      metrics.centre = frame.lift(circle.centre);
   }
   return metrics;
 }

@@ -21,6 +21,8 @@
 // and already connect the endpoints), so every such triangle belongs to a positive edge.
 #include <holes3d/core/persistence.h>
 
+#include <holes3d/internal/disjoint_sets.h>
+
 #include "parallel_for.h"
 
 #include <algorithm>
@@ -38,46 +40,12 @@ namespace {
 
 constexpr Point_id no_apex = std::numeric_limits<Point_id>::max();
 
-class Union_find
-{
-public:
-  explicit Union_find(std::size_t n) : parent_(n), rank_(n, 0)
-  {
-    std::iota(parent_.begin(), parent_.end(), Point_id(0));
-  }
-  Point_id find(Point_id x)
-  {
-    while (parent_[x] != x) {
-      parent_[x] = parent_[parent_[x]]; // path halving
-      x = parent_[x];
-    }
-    return x;
-  }
-  /// Joins the sets of a and b; false if they were one set already.
-  bool unite(Point_id a, Point_id b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a == b)
-      return false;
-    if (rank_[a] < rank_[b])
-      std::swap(a, b);
-    parent_[b] = a;
-    rank_[a] += (rank_[a] == rank_[b]);
-    return true;
-  }
-
-private:
-  std::vector<Point_id> parent_;
-  std::vector<std::uint8_t> rank_;
-};
-
 /// Section 3.2: union-find in filtration order. Returns 1 for positive edges, 0 for forest edges.
 std::vector<char> classify_edges(const Rips_complex_2& complex, Persistence& result)
 {
   const std::vector<Rips_edge>& edges = complex.edges();
   std::vector<char> positive(edges.size(), 0);
-  Union_find components(complex.number_of_vertices());
+  internal::Disjoint_sets<Point_id> components(complex.number_of_vertices());
   for (std::size_t e = 0; e < edges.size(); ++e) {
     if (components.unite(edges[e].u, edges[e].v))
       result.forest_edges.push_back(static_cast<Edge_id>(e));

@@ -23,18 +23,16 @@
 #include <holes3d/core/topological_boundary.h>
 
 #include <holes3d/internal/disjoint_sets.h>
-#include "parallel_for.h"
 #include <holes3d/internal/plane_projection.h>
+#include <holes3d/internal/surface_patch.h>
+
+#include "parallel_for.h"
 #include "tree_path.h"
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/enumerable_thread_specific.h>
 #endif
 
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Triangulation_data_structure_2.h>
-#include <CGAL/Triangulation_face_base_with_info_2.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -59,6 +57,7 @@ using internal::fit_plane;
 using internal::Kernel;
 using internal::Plane_frame;
 using internal::Point_2;
+using internal::Gap;
 using internal::Polygon_2;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
@@ -124,105 +123,8 @@ private:
   std::vector<Point_id> root_;
 };
 
-/// A connected region inside the polygon farther than epsilon / 2 from every projected point of
-/// the region (a gap in the data), with the centre and radius of its largest empty circle.
-struct Gap
-{
-  Point_2 centre{0, 0};
-  double radius = 0;
-  /// The points on the empty circles of the gap, sorted: two essential classes around the same
-  /// hole see mostly the same rim, whatever their projection planes.
-  std::vector<Point_id> rim;
-};
-
-using internal::Disjoint_sets;
-
-/// The gaps of the projected region (B_initial and P_interior) inside the polygon, largest
-/// first. Local maxima of the distance to a finite point set are Voronoi vertices, i.e.
-/// circumcentres of Delaunay faces, whose circumcircles are empty; a gap is a connected set of
-/// faces whose circumcircle is wider than epsilon / 2 and centred inside the polygon (odd
-/// crossings). The Voronoi edge dual to a Delaunay edge pq joins the centres of its two faces;
-/// the distance to p along it is smallest at an end, or at the midpoint of pq when the edge
-/// passes there (the centres lie on both sides of pq). So two such faces are in one gap when
-/// |pq| > epsilon or their centres lie strictly on the same side of pq.
-/// Points outside the polygon are not sites, yet they do not shrink a gap much: a circle centred
-/// inside without B_initial vertices in it leaves the polygon only across boundary edges, as
-/// chords of length <= epsilon, so the outside points in it lie farther than
-/// sqrt(r^2 - epsilon^2 / 4) from its centre.
-std::vector<Gap> find_gaps(const std::vector<Point_2>& sites, const std::vector<Point_id>& ids,
-                           const Polygon_2& polygon, double epsilon)
-{
-  using Vertex_base = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>;
-  using Face_base = CGAL::Triangulation_face_base_with_info_2<std::uint32_t, Kernel>;
-  using Data_structure = CGAL::Triangulation_data_structure_2<Vertex_base, Face_base>;
-  using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Data_structure>;
-  std::vector<std::pair<Point_2, std::uint32_t>> input;
-  input.reserve(sites.size());
-  for (std::uint32_t i = 0; i < sites.size(); ++i)
-    input.emplace_back(sites[i], i);
-  Delaunay triangulation;
-  triangulation.insert(input.begin(), input.end());
-
-  std::vector<std::tuple<double, double, double, std::uint32_t>> faces; // radius, x, y, index
-  std::vector<Delaunay::Face_handle> handles;
-  std::vector<Point_2> centres;
-  for (auto face = triangulation.all_faces_begin(); face != triangulation.all_faces_end(); ++face)
-    face->info() = none;
-  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end();
-       ++face) {
-    const Point_2 c = triangulation.circumcenter(face);
-    const double radius = std::sqrt(CGAL::squared_distance(c, face->vertex(0)->point()));
-    if (radius <= epsilon / 2 || !polygon.has_odd_crossings(c))
-      continue;
-    face->info() = static_cast<std::uint32_t>(handles.size());
-    faces.emplace_back(radius, c.x(), c.y(), face->info());
-    handles.push_back(face);
-    centres.push_back(c);
-  }
-  Disjoint_sets regions(handles.size());
-  for (const Delaunay::Face_handle& face : handles)
-    for (int j = 0; j < 3; ++j) {
-      const Delaunay::Face_handle next = face->neighbor(j);
-      if (triangulation.is_infinite(next) || next->info() == none)
-        continue;
-      const Point_2& a = face->vertex(Delaunay::cw(j))->point();
-      const Point_2& b = face->vertex(Delaunay::ccw(j))->point();
-      const CGAL::Orientation side = CGAL::orientation(a, b, centres[face->info()]);
-      if (CGAL::squared_distance(a, b) > epsilon * epsilon ||
-          (side != CGAL::COLLINEAR && side == CGAL::orientation(a, b, centres[next->info()])))
-        regions.unite(face->info(), next->info());
-    }
-
-  // Largest first, ties by position then face: independent of the triangulation's face order
-  // except between faces with the same circumcircle.
-  std::sort(faces.begin(), faces.end(), std::greater<>());
-  std::vector<std::uint32_t> gap_of(handles.size(), none);
-  std::vector<Gap> gaps;
-  for (const auto& [radius, x, y, index] : faces) {
-    const std::size_t region = regions.find(index);
-    if (gap_of[region] != none)
-      continue;
-    gap_of[region] = static_cast<std::uint32_t>(gaps.size());
-    gaps.push_back(Gap{Point_2(x, y), radius, {}});
-  }
-  for (std::uint32_t index = 0; index < handles.size(); ++index) {
-    Gap& gap = gaps[gap_of[regions.find(index)]];
-    for (int j = 0; j < 3; ++j)
-      gap.rim.push_back(ids[handles[index]->vertex(j)->info()]);
-  }
-  for (Gap& gap : gaps) {
-    std::sort(gap.rim.begin(), gap.rim.end());
-    gap.rim.erase(std::unique(gap.rim.begin(), gap.rim.end()), gap.rim.end());
-  }
-  return gaps;
-}
-
 /// B_initial and P_interior, B_initial first, with their projections.
-struct Region
-{
-  std::vector<Point_id> ids;
-  std::vector<Point_2> positions;
-};
+using Region = internal::Projected_points;
 
 /// The region graph (complex edges among B_initial and P_interior) as CSR over local vertices,
 /// each directed edge with its length and whether it crosses the ray from the hole centre.
@@ -244,36 +146,10 @@ struct Cycle_analysis
   double initial_length = 0;
 };
 
-/// Point id -> local index, for one cycle at a time: an array over all points, reset entry by
-/// entry after use, so a cycle costs time linear in its region, not in the cloud.
-class Local_index
-{
-public:
-  static constexpr std::uint32_t unseen = none;
-  static constexpr std::uint32_t outside = none - 1;
-
-  explicit Local_index(std::size_t n) : slot_(n, unseen) {}
-  std::uint32_t operator[](Point_id p) const { return slot_[p]; }
-  void set(Point_id p, std::uint32_t index)
-  {
-    if (slot_[p] == unseen)
-      used_.push_back(p);
-    slot_[p] = index;
-  }
-  void clear()
-  {
-    for (Point_id p : used_)
-      slot_[p] = unseen;
-    used_.clear();
-  }
-
-private:
-  std::vector<std::uint32_t> slot_;
-  std::vector<Point_id> used_;
-};
+using internal::Point_marks;
 
 #ifdef CGAL_LINKED_WITH_TBB
-using Scratch = tbb::enumerable_thread_specific<Local_index>;
+using Scratch = tbb::enumerable_thread_specific<Point_marks>;
 #else
 /// Without TBB everything runs on one thread.
 class Scratch
@@ -283,16 +159,16 @@ public:
   explicit Scratch(Make make) : index_(make())
   {
   }
-  Local_index& local() { return index_; }
+  Point_marks& local() { return index_; }
 
 private:
-  Local_index index_;
+  Point_marks index_;
 };
 #endif
 
 Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
                              const Rooted_forest& forest, Edge_id essential_edge,
-                             Local_index& local)
+                             Point_marks& local)
 {
   Cycle_analysis analysis;
   Topological_boundary& result = analysis.boundary;
@@ -308,32 +184,16 @@ Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex
   result.plane_point = result.centre = frame.origin;
   result.plane_normal = frame.normal;
 
-  // The region: B_initial (local ids 0..m-1), then P_interior, the points reached from it by a
-  // breadth-first search over complex edges that stays inside the polygon. The search only
-  // touches the region and its border, and it keeps to the surface patch the polygon bounds:
-  // points of other sheets that project inside (the far side of a closed surface) are only
-  // reachable through points outside.
+  // The region: B_initial (local ids 0..m-1), then P_interior, the points reached from it over
+  // complex edges that stay inside the polygon: the surface patch the polygon bounds.
   Region& region = analysis.region;
-  region.ids = initial;
-  for (std::uint32_t i = 0; i < m; ++i) {
-    local.set(initial[i], i);
-    region.positions.push_back(frame.project(points[initial[i]]));
-  }
-  const Polygon_2 polygon(region.positions);
-  for (std::size_t head = 0; head < region.ids.size(); ++head)
-    for (Point_id q : complex.neighbors(region.ids[head])) {
-      if (local[q] != Local_index::unseen)
-        continue;
-      const Point_2 x = frame.project(points[q]);
-      if (!polygon.contains(x)) {
-        local.set(q, Local_index::outside);
-        continue;
-      }
-      local.set(q, static_cast<std::uint32_t>(region.ids.size()));
-      region.ids.push_back(q);
-      region.positions.push_back(x);
-    }
-  local.clear();
+  std::vector<Point_2> polygon_vertices;
+  for (Point_id p : initial)
+    polygon_vertices.push_back(frame.project(points[p]));
+  const Polygon_2 polygon(std::move(polygon_vertices));
+  region = internal::grow_patch(
+      points, initial, frame, polygon, [&complex](Point_id p) { return complex.neighbors(p); },
+      local);
   result.interior.assign(region.ids.begin() + static_cast<std::ptrdiff_t>(m), region.ids.end());
   std::sort(result.interior.begin(), result.interior.end());
 
@@ -344,7 +204,8 @@ Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex
   // and on a flat patch a round gap of radius < epsilon / 2 cannot carry an essential class: its
   // rim points lie within epsilon of each other, so they span a clique of the complex, which
   // fills it.
-  analysis.gaps = find_gaps(region.positions, region.ids, polygon, complex.epsilon());
+  analysis.gaps = internal::find_gaps(region.positions, region.ids, polygon,
+                                      complex.epsilon() / 2, complex.epsilon());
   return analysis;
 }
 
@@ -379,7 +240,7 @@ std::vector<std::uint32_t> match_holes(const std::vector<Cycle_analysis>& analys
     for (std::size_t a = 0; a < entry.second.size(); ++a)
       for (std::size_t b = a + 1; b < entry.second.size(); ++b)
         ++shared[{entry.second[a], entry.second[b]}];
-  Disjoint_sets holes(gaps.size());
+  internal::Disjoint_sets<> holes(gaps.size());
   for (const auto& [pair, count] : shared)
     if (2 * count >= std::min(gaps[pair.first]->rim.size(), gaps[pair.second]->rim.size()) &&
         distance(centres[pair.first], centres[pair.second]) <
@@ -538,7 +399,7 @@ void make_simple(std::vector<std::uint32_t>& walk, const std::vector<Point_2>& p
 /// \pre `local` maps every region vertex to its local id.
 Region_graph make_region_graph(const Point_coordinates& points, const Rips_complex_2& complex,
                                const Region& region, const Point_2& centre,
-                               const Local_index& local)
+                               const Point_marks& local)
 {
   Region_graph graph;
   graph.offsets.push_back(0);
@@ -546,7 +407,7 @@ Region_graph make_region_graph(const Point_coordinates& points, const Rips_compl
     const Point_id p = region.ids[a];
     for (Point_id q : complex.neighbors(p)) {
       const std::uint32_t b = local[q];
-      if (b == Local_index::unseen || b == Local_index::outside)
+      if (b == Point_marks::unseen || b == Point_marks::outside)
         continue;
       graph.targets.push_back(b);
       // From the coordinates: neighbours have nearby ids, edge ids are scattered.
@@ -564,13 +425,13 @@ Region_graph make_region_graph(const Point_coordinates& points, const Rips_compl
 Region_graph add_shortcuts(const Point_coordinates& points, const Region& region,
                            const Region_graph& graph, const std::vector<std::uint32_t>& cycle,
                            const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
-                           const Point_2& centre, const Local_index& local, double& inner)
+                           const Point_2& centre, const Point_marks& local, double& inner)
 {
   std::vector<std::vector<std::uint32_t>> extra(region.ids.size());
   for (std::uint32_t a : cycle)
     for (Point_id n : shortcut_vertices[region.ids[a]]) {
       const std::uint32_t b = local[n];
-      if (n == region.ids[a] || b == Local_index::unseen || b == Local_index::outside)
+      if (n == region.ids[a] || b == Point_marks::unseen || b == Point_marks::outside)
         continue;
       const auto begin = graph.targets.begin() + static_cast<std::ptrdiff_t>(graph.offsets[a]);
       const auto end = graph.targets.begin() + static_cast<std::ptrdiff_t>(graph.offsets[a + 1]);
@@ -615,7 +476,7 @@ double cycle_length(const Point_coordinates& points, const std::vector<Point_id>
 /// cycle; B_min is in turn the incumbent of the constriction.
 void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
                         const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
-                        Cycle_analysis& analysis, const Gap& gap, Local_index& local)
+                        Cycle_analysis& analysis, const Gap& gap, Point_marks& local)
 {
   Topological_boundary& result = analysis.boundary;
   result.is_hole = true;
@@ -693,7 +554,7 @@ extract_topological_boundaries(const Point_coordinates& points, const Rips_compl
       throw std::invalid_argument("extract_topological_boundaries: essential edge " +
                                   std::to_string(e) + " joins two trees of the forest");
   std::vector<Cycle_analysis> analyses(k);
-  Scratch scratch([&points] { return Local_index(points.size()); });
+  Scratch scratch([&points] { return Point_marks(points.size()); });
   internal::parallel_for(k, execution, [&](std::size_t i) {
     analyses[i] =
         analyse_cycle(points, complex, forest, persistence.essential_edges[i], scratch.local());

@@ -1,6 +1,11 @@
 // Scores of a detection against ground truth (the holebench definitions, ../shared/eval/README.md).
 #include <holes3d/tools/evaluation.h>
 
+#include <holes3d/core/spacing.h>
+#include <holes3d/internal/median.h>
+#include <holes3d/internal/vector_3.h>
+#include <holes3d/internal/winding.h>
+
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Simple_cartesian.h>
@@ -23,9 +28,11 @@ using Search_traits = CGAL::Search_traits_3<Kernel>;
 using Neighbor_search = CGAL::Orthogonal_k_neighbor_search<Search_traits>;
 using Search_tree = Neighbor_search::Tree;
 using Coordinates = std::array<double, 3>;
+using internal::distance;
+using internal::dot;
+using internal::median;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-constexpr double pi = 3.14159265358979323846;
 
 Point_3 to_point(const Coordinates& p)
 {
@@ -91,45 +98,6 @@ private:
   double squared_bound_;
 };
 
-double median(std::vector<double> values)
-{
-  const std::size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle),
-                   values.end());
-  const double upper = values[middle];
-  if (values.size() % 2 == 1)
-    return upper;
-  const double lower =
-      *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle));
-  return (lower + upper) / 2;
-}
-
-double distance(const Coordinates& a, const Coordinates& b)
-{
-  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-Coordinates cross(const Coordinates& a, const Coordinates& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-double dot(const Coordinates& a, const Coordinates& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-double norm(const Coordinates& a)
-{
-  return std::sqrt(dot(a, a));
-}
-
-Coordinates scaled(const Coordinates& a, double factor)
-{
-  return {a[0] * factor, a[1] * factor, a[2] * factor};
-}
-
 std::optional<double> ratio(std::size_t numerator, std::size_t denominator)
 {
   if (denominator == 0)
@@ -162,41 +130,23 @@ struct Winding
   double median_axial = 0;
 };
 
-/// An angle difference brought into [-pi, pi).
-double wrapped(double angle)
-{
-  constexpr double two_pi = 2 * pi;
-  double shifted = std::fmod(angle + pi, two_pi);
-  if (shifted < 0)
-    shifted += two_pi;
-  return shifted - pi;
-}
-
 Winding winding_around(const std::vector<Coordinates>& loop, const Winding_match& match)
 {
-  const Coordinates axis = scaled(match.axis, 1 / norm(match.axis));
-  // Any unit vector orthogonal to the axis, taken from a coordinate axis far from it.
-  Coordinates first = cross(axis, {1, 0, 0});
-  if (norm(first) < 0.3)
-    first = cross(axis, {0, 1, 0});
-  first = scaled(first, 1 / norm(first));
-  const Coordinates second = cross(axis, first);
-
-  std::vector<double> angles, radii, axials;
+  const Coordinates axis = internal::normalized(match.axis);
+  std::vector<double> radii, axials;
   for (const Coordinates& p : loop) {
     const Coordinates offset = {p[0] - match.center[0], p[1] - match.center[1],
                                 p[2] - match.center[2]};
     const double axial = dot(offset, axis);
     const Coordinates radial = {offset[0] - axial * axis[0], offset[1] - axial * axis[1],
                                 offset[2] - axial * axis[2]};
-    angles.push_back(std::atan2(dot(radial, second), dot(radial, first)));
-    radii.push_back(norm(radial));
+    radii.push_back(std::sqrt(dot(radial, radial)));
     axials.push_back(std::abs(axial));
   }
-  double total = 0;
-  for (std::size_t i = 0; i < angles.size(); ++i)
-    total += wrapped(angles[(i + 1) % angles.size()] - angles[i]);
-  return {total / (2 * pi), median(radii), median(axials)};
+  const double turns = internal::turns_around_axis(
+      loop.size(), [&](std::size_t i) -> const Coordinates& { return loop[i]; }, match.center,
+      axis);
+  return {turns, median(radii), median(axials)};
 }
 
 bool accepts(const Ground_truth_hole& hole, Loop_type predicted)
@@ -240,7 +190,7 @@ void check_inputs(const Point_coordinates& points, const Ground_truth& ground_tr
     check_ids(hole.rim, points.size(), "the rim of hole " + std::to_string(hole.id));
     if (hole.match_by_winding) {
       const Winding_match& match = *hole.match_by_winding;
-      const double length = norm(match.axis);
+      const double length = std::sqrt(dot(match.axis, match.axis));
       if (!(std::isfinite(length) && length > 0))
         throw std::invalid_argument("evaluate_detection: hole " + std::to_string(hole.id) +
                                     " has a zero or non-finite winding axis");
@@ -538,30 +488,6 @@ const char* to_string(Rim_role role)
     return "none";
   }
   return "?";
-}
-
-double median_nearest_neighbor_spacing(const Point_coordinates& points)
-{
-  if (points.size() < 2)
-    throw std::invalid_argument("median_nearest_neighbor_spacing: points has " +
-                                std::to_string(points.size()) + " points, at least 2 needed");
-  std::vector<Point_3> cloud;
-  cloud.reserve(points.size());
-  for (const Coordinates& p : points)
-    cloud.push_back(to_point(p));
-  const Search_tree tree(cloud.begin(), cloud.end());
-  std::vector<double> nearest;
-  nearest.reserve(points.size());
-  // The two nearest are the point itself and its nearest other point (either order when
-  // duplicates tie at 0): the farther of the two is the distance sought.
-  for (const Point_3& p : cloud) {
-    const Neighbor_search search(tree, p, 2);
-    double farthest = 0;
-    for (const auto& neighbor : search)
-      farthest = std::max(farthest, neighbor.second);
-    nearest.push_back(std::sqrt(farthest));
-  }
-  return median(std::move(nearest));
 }
 
 Evaluation evaluate_detection(const Point_coordinates& points, const Ground_truth& ground_truth,

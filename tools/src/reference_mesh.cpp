@@ -1,5 +1,7 @@
 #include <holes3d/tools/reference_mesh.h>
 
+#include <holes3d/core/spacing.h>
+
 #include <holes3d/core/hole_classification.h>
 #include <holes3d/io/read_point_cloud.h>
 

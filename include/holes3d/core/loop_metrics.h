@@ -39,6 +39,9 @@ struct Loop_metrics
   /// random sampling or a sliver. Computed only when interior_occupancy <= 1/2 (0 otherwise: an
   /// outer border has no gap of its own).
   double empty_radius = 0;
+  /// The centre of that circle on the loop's plane: the middle of the hole. plane_point when
+  /// empty_radius is 0.
+  std::array<double, 3> centre{};
   /// Sum of the edge lengths, the closing edge included.
   double length = 0;
   /// Area of the projected polygon (shoelace formula, absolute value).

@@ -9,30 +9,31 @@
 
 namespace holes3d::internal {
 
+/// `Index` is the element type (std::uint32_t halves the memory of large forests).
+template <class Index = std::size_t>
 class Disjoint_sets
 {
 public:
-  explicit Disjoint_sets(std::size_t n) : parent_(n)
-  {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-  std::size_t find(std::size_t x)
+  explicit Disjoint_sets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), Index(0)); }
+  Index find(Index x)
   {
     while (parent_[x] != x)
-      x = parent_[x] = parent_[parent_[x]];
+      x = parent_[x] = parent_[parent_[x]]; // path halving
     return x;
   }
-  /// The smaller root survives.
-  void unite(std::size_t a, std::size_t b)
+  /// The smaller root survives. Returns false when a and b were already in one set.
+  bool unite(Index a, Index b)
   {
     a = find(a);
     b = find(b);
-    if (a != b)
-      parent_[std::max(a, b)] = std::min(a, b);
+    if (a == b)
+      return false;
+    parent_[std::max(a, b)] = std::min(a, b);
+    return true;
   }
 
 private:
-  std::vector<std::size_t> parent_;
+  std::vector<Index> parent_;
 };
 
 } // namespace holes3d::internal

@@ -1,6 +1,6 @@
-// Planes through point sets and exact tests on their projections, shared by the topological
-// boundary (ALGORITHMS.md 3.6) and the loop metrics (section 6): the least-squares plane with a
-// canonical frame, the half-open ray-crossing rule, and an even-odd polygon.
+// Planes through point sets and exact tests on their projections, shared by the core, the CLI
+// and the tools: the least-squares plane with a canonical frame, the half-open ray-crossing
+// rule, and an even-odd polygon decided by CGAL's exact predicates (Epick).
 #ifndef HOLES3D_INTERNAL_PLANE_PROJECTION_H
 #define HOLES3D_INTERNAL_PLANE_PROJECTION_H
 
@@ -130,6 +130,12 @@ public:
       }
     }
   }
+
+  double x_min() const { return x_min_; }
+  double x_max() const { return x_max_; }
+  double y_min() const { return y_min_; }
+  double y_max() const { return y_max_; }
+  const std::vector<Point_2>& vertices() const { return vertices_; }
 
   bool in_box(const Point_2& p) const
   {

@@ -1,4 +1,4 @@
-// Arithmetic on coordinate triples, shared by the core's sources.
+// Arithmetic on coordinate triples, and pi: shared by the core, the CLI and the tools.
 #ifndef HOLES3D_INTERNAL_VECTOR_3_H
 #define HOLES3D_INTERNAL_VECTOR_3_H
 
@@ -6,6 +6,8 @@
 #include <cmath>
 
 namespace holes3d::internal {
+
+constexpr double pi = 3.14159265358979323846;
 
 using Vector_3 = std::array<double, 3>;
 

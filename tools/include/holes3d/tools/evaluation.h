@@ -198,9 +198,6 @@ struct Evaluation
   std::optional<double> combined;
 };
 
-/// The median distance from each point to its nearest other point (0 with duplicates).
-/// \throws std::invalid_argument if there are fewer than 2 points.
-double median_nearest_neighbor_spacing(const Point_coordinates& points);
 
 /// Scores `boundary` (point ids, any order, duplicates ignored) and `loops` against
 /// `ground_truth`. Without `boundary` the union of the loops is the boundary set; without

@@ -1,0 +1,92 @@
+#include <holes3d/core/spacing.h>
+
+#include <holes3d/internal/median.h>
+#include <holes3d/internal/vector_3.h>
+
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/tags.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace holes3d {
+
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<double>;
+using Point_3 = Kernel::Point_3;
+
+std::vector<Point_3> to_cgal_points(const Point_coordinates& points, const char* function)
+{
+  if (points.size() < 2)
+    throw std::invalid_argument(std::string(function) + ": needs at least 2 points, got " +
+                                std::to_string(points.size()));
+  std::vector<Point_3> cgal_points;
+  cgal_points.reserve(points.size());
+  for (const auto& p : points)
+    cgal_points.emplace_back(p[0], p[1], p[2]);
+  return cgal_points;
+}
+
+} // namespace
+
+double average_spacing(const Point_coordinates& points, Execution execution)
+{
+  const std::vector<Point_3> cgal_points = to_cgal_points(points, "average_spacing");
+  constexpr unsigned int neighbors = 6;
+  if (execution == Execution::parallel)
+    return CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(cgal_points, neighbors);
+  return CGAL::compute_average_spacing<CGAL::Sequential_tag>(cgal_points, neighbors);
+}
+
+double median_nearest_neighbor_spacing(const Point_coordinates& points)
+{
+  using Neighbor_search = CGAL::Orthogonal_k_neighbor_search<CGAL::Search_traits_3<Kernel>>;
+  const std::vector<Point_3> cloud = to_cgal_points(points, "median_nearest_neighbor_spacing");
+  const Neighbor_search::Tree tree(cloud.begin(), cloud.end());
+  std::vector<double> nearest;
+  nearest.reserve(points.size());
+  // The two nearest are the point itself and its nearest other point (either order when
+  // duplicates tie at 0): the farther of the two is the distance sought.
+  for (const Point_3& p : cloud) {
+    const Neighbor_search search(tree, p, 2);
+    double farthest = 0;
+    for (const auto& neighbor : search)
+      farthest = std::max(farthest, neighbor.second);
+    nearest.push_back(std::sqrt(farthest));
+  }
+  return internal::median(std::move(nearest));
+}
+
+double sampling_irregularity(const Point_coordinates& points, const Neighborhood_graph& graph)
+{
+  if (graph.number_of_points() != points.size())
+    throw std::invalid_argument("sampling_irregularity: a graph on " +
+                                std::to_string(graph.number_of_points()) + " points for " +
+                                std::to_string(points.size()));
+  double sum = 0, squares = 0;
+  std::size_t count = 0;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (Point_id q : graph.neighbors(static_cast<Point_id>(p)))
+      nearest = std::min(nearest, internal::distance(points[p], points[q]));
+    if (std::isfinite(nearest)) {
+      sum += nearest;
+      squares += nearest * nearest;
+      ++count;
+    }
+  }
+  if (count == 0 || sum == 0)
+    return 0;
+  const double mean = sum / double(count);
+  return std::sqrt(std::max(0.0, squares / double(count) - mean * mean)) / mean;
+}
+
+} // namespace holes3d
