@@ -6,7 +6,7 @@
 //
 // Prints one line of key=value pairs. Peak memory is the resident high-water mark of the
 // measured part (reset once the cloud is generated).
-#include <holes3d/core/hole_detection.h>
+#include <holes3d/core/detection.h>
 #include <holes3d/core/loop_extraction.h>
 #include <holes3d/core/rips_complex_2.h>
 #include <holes3d/core/topological_boundary.h>
@@ -38,13 +38,14 @@ int run_detect(const holes3d::Point_coordinates& points, holes3d::Detection_meth
       holes3d::detect_holes_in_coordinates(points, options, nullptr, execution);
   const double total = seconds_since(start);
   std::size_t outer = 0;
-  for (const holes3d::Detected_hole& hole : detection.holes)
+  for (const holes3d::Detected_loop& hole : detection.loops)
     outer += hole.type == holes3d::Loop_type::outer;
   std::printf(
       "detect method=%s k=%zu points=%zu loops=%zu outer=%zu boundary_points=%zu searches=%zu",
-      holes3d::to_string(method), detection.scale.k, points.size(), detection.holes.size(), outer,
-      detection.boundary_points.size(), detection.searches);
-  for (const auto& [stage, seconds] : detection.seconds)
+      holes3d::to_string(method), detection.diagnostics.scale.k, points.size(),
+      detection.loops.size(), outer, detection.per_point.boundary_points.size(),
+      detection.diagnostics.searches);
+  for (const auto& [stage, seconds] : detection.diagnostics.seconds)
     std::printf(" %s_s=%.3f", stage.c_str(), seconds);
   std::printf(" total_s=%.3f peak_mb=%.0f\n", total, holes3d::benchmark::peak_memory_mb());
   return 0;
@@ -60,7 +61,7 @@ int compare_seeding(const holes3d::Point_coordinates& points, holes3d::Execution
   const holes3d::Normal_vectors normals = holes3d::estimate_normals(points, nb.graph, execution);
   const auto criteria =
       holes3d::compute_boundary_criteria(points, nb.graph, normals, options.criteria, execution);
-  const auto classification = holes3d::classify_boundary_points(criteria, options.threshold);
+  const auto classification = holes3d::select_boundary_candidates(criteria, options.threshold);
   const holes3d::Boundary_graph graph =
       holes3d::build_boundary_graph(points, criteria, classification, nb.scale.epsilon);
   const holes3d::Rips_complex_2 complex =

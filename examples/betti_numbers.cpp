@@ -2,7 +2,7 @@
 //
 //   betti_numbers CLOUD.ply
 //
-// Prints beta0, beta1 and, per essential 1-cycle, whether it surrounds a hole and its length in
+// Prints betti_0, betti_1 and, per essential 1-cycle, whether it surrounds a hole and its length in
 // points. The point set needs no named parameters: its point map is found by itself.
 #include <holes3d/compute_topology.h>
 
@@ -30,8 +30,8 @@ int main(int argc, char** argv)
   const holes3d::Topology topology =
       holes3d::compute_topology<CGAL::Parallel_if_available_tag>(points);
   std::cout << "points " << points.size() << "\n"
-            << "beta0 " << topology.persistence.betti_0 << "\n"
-            << "beta1 " << topology.persistence.betti_1 << "\n";
+            << "betti_0 " << topology.persistence.betti_0 << "\n"
+            << "betti_1 " << topology.persistence.betti_1 << "\n";
   for (const holes3d::Topological_boundary& boundary : topology.boundaries)
     std::cout << "cycle " << (boundary.is_hole ? "hole" : "not-a-hole") << " of "
               << boundary.minimal.size() << " points\n";

@@ -31,23 +31,22 @@ int main(int argc, char** argv)
   }
   Point_set::Property_map<double> probability =
       points.add_property_map<double>("boundary_probability", 0.0).first;
-  const holes3d::Detection_options options;
-  const holes3d::Hole_report report = holes3d::detect_holes(
-      points, options, holes3d::parameters::boundary_probability_map(probability));
+  const holes3d::Detection detection =
+      holes3d::detect_holes(points, holes3d::parameters::boundary_probability_map(probability));
+  const double threshold = detection.options.threshold;
 
   std::size_t boundary_points = 0;
   for (Point_set::Index p : points)
-    boundary_points += probability[p] >= options.threshold;
+    boundary_points += probability[p] >= threshold;
   std::cout << "points " << points.size() << "\n"
-            << "boundary points (probability >= " << options.threshold << ") " << boundary_points
-            << "\n";
-  for (const holes3d::Detected_hole& hole : report.detection.holes) {
+            << "boundary points (probability >= " << threshold << ") " << boundary_points << "\n";
+  for (const holes3d::Detected_loop& loop : detection.loops) {
     double sum = 0;
-    for (holes3d::Point_id id : hole.boundary().vertices)
+    for (holes3d::Point_id id : loop.boundary().vertices)
       sum += probability[*(points.begin() + id)];
     char mean[32];
-    std::snprintf(mean, sizeof mean, "%.2f", sum / double(hole.boundary().vertices.size()));
-    std::cout << holes3d::to_string(hole.type) << ": mean probability " << mean << " over "
-              << hole.boundary().vertices.size() << " points\n";
+    std::snprintf(mean, sizeof mean, "%.2f", sum / double(loop.boundary().vertices.size()));
+    std::cout << holes3d::to_string(loop.type) << ": mean probability " << mean << " over "
+              << loop.boundary().vertices.size() << " points\n";
   }
 }

@@ -33,20 +33,19 @@ int main()
       pipe.emplace_back(Point(radius * normal.x(), radius * normal.y(), ring), normal);
     }
 
-  const holes3d::Hole_report report = holes3d::detect_holes(
-      pipe, holes3d::Detection_options(),
-      CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Oriented_point>())
-          .normal_map(CGAL::Second_of_pair_property_map<Oriented_point>()));
+  const holes3d::Detection detection = holes3d::detect_holes(
+      pipe, holes3d::parameters::point_map(CGAL::First_of_pair_property_map<Oriented_point>())
+                .normal_map(CGAL::Second_of_pair_property_map<Oriented_point>()));
 
   std::cout << "points " << pipe.size() << "\n"
-            << "normals " << (report.user_normals ? "given" : "estimated") << "\n";
-  for (const holes3d::Detected_hole& hole : report.detection.holes) {
-    const holes3d::Hole_classification& c = hole.classification;
+            << "normals " << (detection.user_normals ? "given" : "estimated") << "\n";
+  for (const holes3d::Detected_loop& loop : detection.loops) {
+    const holes3d::Hole_classification& c = loop.classification;
     double z = 0;
-    for (holes3d::Point_id p : hole.boundary().vertices)
-      z += pipe[p].first.z() / double(hole.boundary().vertices.size());
-    std::cout << holes3d::to_string(hole.type) << " at z = " << std::lround(z) << ": "
-              << hole.boundary().vertices.size() << " points, orthogonal chain of "
+    for (holes3d::Point_id p : loop.boundary().vertices)
+      z += pipe[p].first.z() / double(loop.boundary().vertices.size());
+    std::cout << holes3d::to_string(loop.type) << " at z = " << std::lround(z) << ": "
+              << loop.boundary().vertices.size() << " points, orthogonal chain of "
               << c.orthogonal.length << " (" << std::lround(100 * c.orthogonal_fraction) << " %)\n";
   }
 }

@@ -5,7 +5,7 @@
 //   skipped: the readers refuse them).
 // std::invalid_argument is the library's documented answer to unusable inputs; a crash, a
 // sanitizer report, any other exception or an inconsistent Detection is a finding.
-#include <holes3d/core/hole_detection.h>
+#include <holes3d/core/detection.h>
 
 #include <algorithm>
 #include <cmath>
@@ -39,22 +39,23 @@ void require(bool condition, const char* promise)
 
 void check(const holes3d::Detection& detection, std::size_t n)
 {
-  require(detection.loop_of_point.size() == n, "loop_of_point has one entry per point");
-  require(
-      std::is_sorted(detection.boundary_points.begin(), detection.boundary_points.end()) &&
-          std::adjacent_find(detection.boundary_points.begin(), detection.boundary_points.end()) ==
-              detection.boundary_points.end(),
-      "boundary points ascending, unique");
-  for (holes3d::Point_id p : detection.boundary_points)
+  require(detection.per_point.loop_of_point.size() == n, "loop_of_point has one entry per point");
+  require(std::is_sorted(detection.per_point.boundary_points.begin(),
+                         detection.per_point.boundary_points.end()) &&
+              std::adjacent_find(detection.per_point.boundary_points.begin(),
+                                 detection.per_point.boundary_points.end()) ==
+                  detection.per_point.boundary_points.end(),
+          "boundary points ascending, unique");
+  for (holes3d::Point_id p : detection.per_point.boundary_points)
     require(p < n, "boundary points are point ids");
-  for (const holes3d::Detected_hole& hole : detection.holes) {
+  for (const holes3d::Detected_loop& hole : detection.loops) {
     const std::vector<holes3d::Point_id>& loop = hole.boundary().vertices;
     require(loop.size() >= 3, "a loop has at least 3 vertices");
     for (holes3d::Point_id p : loop)
       require(p < n, "loop vertices are point ids");
   }
-  for (std::int32_t loop : detection.loop_of_point)
-    require(loop >= -1 && loop < static_cast<std::int32_t>(detection.holes.size()),
+  for (std::int32_t loop : detection.per_point.loop_of_point)
+    require(loop >= -1 && loop < static_cast<std::int32_t>(detection.loops.size()),
             "loop_of_point names a hole");
 }
 

@@ -72,8 +72,17 @@ Point_coordinates neighbourhood_grid(double h, double radius, Keep keep, double 
   return points;
 }
 
+/// ALGORITHMS.md section 4's Gaussian width, r_p / 3 (the library's default is r_p): the
+/// analytic cases below are the contract's.
+Boundary_criteria_options contract_width()
+{
+  Boundary_criteria_options options;
+  options.gaussian_width_factor = 1.0 / 3;
+  return options;
+}
+
 Boundary_criteria centre_criteria(const Point_coordinates& points,
-                                  const Boundary_criteria_options& options = {},
+                                  const Boundary_criteria_options& options = contract_width(),
                                   const Vector_3& normal = up)
 {
   const Normal_vectors normals(points.size(), normal);
@@ -308,10 +317,10 @@ TEST_CASE("compute_boundary_criteria: weights are validated and applied", "[crit
   const Boundary_criteria equal = centre_criteria(half);
   CHECK(equal.probability == Approx((equal.angle + equal.half_disc + equal.shape) / 3));
 
-  Boundary_criteria_options angle_only;
+  Boundary_criteria_options angle_only = contract_width();
   angle_only.weights = {1, 0, 0};
   CHECK(centre_criteria(half, angle_only).probability == Approx(equal.angle));
-  Boundary_criteria_options uneven;
+  Boundary_criteria_options uneven = contract_width();
   uneven.weights = {0.5, 0.25, 0.25 + 1e-10};
   CHECK(centre_criteria(half, uneven).probability ==
         Approx(0.5 * equal.angle + 0.25 * equal.half_disc + 0.25 * equal.shape));
@@ -344,8 +353,8 @@ TEST_CASE("compute_boundary_criteria: few neighbours, duplicates and bad input",
   CHECK(criteria[3].probability == 1.0);
   CHECK(criteria[3].max_angle_vertices == std::array<Point_id, 2>{3, 3});
   CHECK(criteria[3].mean_distance == 0.0);
-  const Boundary_classification lone = classify_boundary_points(criteria);
-  CHECK(lone.boundary_points == std::vector<Point_id>{0, 1, 2, 3});
+  const Boundary_candidates lone = select_boundary_candidates(criteria);
+  CHECK(lone.ids == std::vector<Point_id>{0, 1, 2, 3});
 
   // A duplicate of the centre and a point straight above it have no direction: they must not
   // split the largest gap of the half ring.
@@ -375,7 +384,7 @@ TEST_CASE("compute_boundary_criteria: few neighbours, duplicates and bad input",
                   std::invalid_argument);
 }
 
-TEST_CASE("classify_boundary_points: the point and both max-angle vertices above threshold",
+TEST_CASE("select_boundary_candidates: the point and both max-angle vertices above threshold",
           "[criteria]")
 {
   std::vector<Boundary_criteria> criteria(4);
@@ -386,20 +395,19 @@ TEST_CASE("classify_boundary_points: the point and both max-angle vertices above
   criteria[1].max_angle_vertices = {0, 2};
   criteria[2].max_angle_vertices = {1, 3}; // 3 is below: 2 is not a boundary point
   criteria[3].max_angle_vertices = {0, 1};
-  const Boundary_classification result = classify_boundary_points(criteria, 0.3);
-  CHECK(result.boundary_points == std::vector<Point_id>{0, 1});
-  CHECK(result.is_boundary == std::vector<std::uint8_t>{1, 1, 0, 0});
-  CHECK(classify_boundary_points(criteria, 0.28).boundary_points ==
-        std::vector<Point_id>{0, 1, 2, 3});
-  CHECK(classify_boundary_points(criteria, 0.55).boundary_points.empty());
+  const Boundary_candidates result = select_boundary_candidates(criteria, 0.3);
+  CHECK(result.ids == std::vector<Point_id>{0, 1});
+  CHECK(result.is_candidate == std::vector<std::uint8_t>{1, 1, 0, 0});
+  CHECK(select_boundary_candidates(criteria, 0.28).ids == std::vector<Point_id>{0, 1, 2, 3});
+  CHECK(select_boundary_candidates(criteria, 0.55).ids.empty());
 
-  CHECK_THROWS_AS(classify_boundary_points(criteria, -0.1), std::invalid_argument);
-  CHECK_THROWS_AS(classify_boundary_points(criteria, std::nan("")), std::invalid_argument);
+  CHECK_THROWS_AS(select_boundary_candidates(criteria, -0.1), std::invalid_argument);
+  CHECK_THROWS_AS(select_boundary_candidates(criteria, std::nan("")), std::invalid_argument);
   criteria[3].max_angle_vertices = {0, 4};
-  CHECK_THROWS_AS(classify_boundary_points(criteria), std::invalid_argument);
+  CHECK_THROWS_AS(select_boundary_candidates(criteria), std::invalid_argument);
 }
 
-TEST_CASE("classify_boundary_points: a plane with a hole", "[criteria]")
+TEST_CASE("select_boundary_candidates: a plane with a hole", "[criteria]")
 {
   // Spacing 1 with jitter 0.1 and the thesis' kernel width; jitter 0.2 needs a wider kernel
   // (sigma = r_p / 3 then follows the nearest neighbour and flags interior points).
@@ -411,7 +419,7 @@ TEST_CASE("classify_boundary_points: a plane with a hole", "[criteria]")
     const Neighborhood neighborhood = build_neighborhood(points, {});
     const Normal_vectors normals = estimate_normals(points, neighborhood.graph);
     const auto criteria = compute_boundary_criteria(points, neighborhood.graph, normals, options);
-    const Boundary_classification result = classify_boundary_points(criteria);
+    const Boundary_candidates result = select_boundary_candidates(criteria);
 
     const auto near_rim = [&](Point_id p, double band) {
       return std::abs(distance_2d(points[p], 20, 20) - 6) < band;
@@ -420,9 +428,9 @@ TEST_CASE("classify_boundary_points: a plane with a hole", "[criteria]")
       const Vector_3& q = points[p];
       return std::min({q[0], q[1], 40 - q[0], 40 - q[1]}) < band;
     };
-    REQUIRE(!result.boundary_points.empty());
+    REQUIRE(!result.ids.empty());
     std::size_t off_boundary = 0;
-    for (Point_id p : result.boundary_points)
+    for (Point_id p : result.ids)
       off_boundary += near_rim(p, 1.5) || near_border(p, 1.5) ? 0 : 1;
     CHECK(off_boundary == 0);
     // The first ring of points around the hole (circumference ~40 spacings) is found.
@@ -430,14 +438,13 @@ TEST_CASE("classify_boundary_points: a plane with a hole", "[criteria]")
     for (Point_id p = 0; p < points.size(); ++p)
       if (distance_2d(points[p], 20, 20) < 6.8) {
         ++rim_points;
-        rim_found += result.is_boundary[p];
+        rim_found += result.is_candidate[p];
       }
     CHECK(rim_points >= 30);
     CHECK(rim_found >= rim_points * 9 / 10);
     for (std::size_t p = 0; p < points.size(); ++p)
-      CHECK(result.is_boundary[p] ==
-            (std::binary_search(result.boundary_points.begin(), result.boundary_points.end(),
-                                static_cast<Point_id>(p))
+      CHECK(result.is_candidate[p] ==
+            (std::binary_search(result.ids.begin(), result.ids.end(), static_cast<Point_id>(p))
                  ? 1
                  : 0));
   }
@@ -452,8 +459,7 @@ TEST_CASE("compute_boundary_criteria: parallel gives the same bytes", "[criteria
   const auto parallel =
       compute_boundary_criteria(points, neighborhood.graph, normals, {}, Execution::parallel);
   CHECK(same_bytes(sequential, parallel));
-  CHECK(classify_boundary_points(sequential).boundary_points ==
-        classify_boundary_points(parallel).boundary_points);
+  CHECK(select_boundary_candidates(sequential).ids == select_boundary_candidates(parallel).ids);
 }
 
 namespace {
@@ -498,7 +504,8 @@ TEST_CASE("estimate_boundary_probabilities: CGAL::Point_set_3 with and without n
     points.insert(Kernel::Point_3(p[0], p[1], p[2]));
   REQUIRE(!points.has_normal_map());
   auto probability = points.add_property_map<double>("probability", -1.0).first;
-  const auto without = estimate_boundary_probabilities(points, neighborhood.graph, probability);
+  const auto without = estimate_boundary_probabilities(
+      points, neighborhood.graph, holes3d::parameters::boundary_probability_map(probability));
   CHECK(same_bytes(without, compute_boundary_criteria(cloud, neighborhood.graph, pca)));
   std::vector<double> written;
   for (auto index : points)
@@ -511,13 +518,12 @@ TEST_CASE("estimate_boundary_probabilities: CGAL::Point_set_3 with and without n
   for (auto index : points)
     points.normal(index) = tilted;
   const auto with = estimate_boundary_probabilities<CGAL::Parallel_if_available_tag>(
-      points, neighborhood.graph, probability);
+      points, neighborhood.graph, holes3d::parameters::boundary_probability_map(probability));
   const Normal_vectors user(cloud.size(), {0.6, 0, 0.8});
   CHECK(same_bytes(with, compute_boundary_criteria(cloud, neighborhood.graph, user)));
   CHECK(!same_bytes(with, without));
 
-  CHECK_THROWS_AS(estimate_boundary_probabilities(points, star_graph(3), probability),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(estimate_boundary_probabilities(points, star_graph(3)), std::invalid_argument);
 }
 
 TEST_CASE("estimate_boundary_probabilities: vector of pairs through property maps, two kernels",
@@ -540,15 +546,17 @@ TEST_CASE("estimate_boundary_probabilities: vector of pairs through property map
     std::vector<double> probability(points.size(), -1);
     const Element_indexed_map<Point_with_normal> map{points.data(), &probability};
     const auto with = estimate_boundary_probabilities(
-        points, neighborhood.graph, map, {},
-        CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
+        points, neighborhood.graph,
+        holes3d::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>())
+            .boundary_probability_map(map));
     CHECK(same_bytes(with, expected_user));
     CHECK(probability == probabilities_of(expected_user));
 
     const auto without = estimate_boundary_probabilities<CGAL::Parallel_tag>(
-        points, neighborhood.graph, map, {},
-        CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>()));
+        points, neighborhood.graph,
+        holes3d::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+            .boundary_probability_map(map));
     CHECK(same_bytes(without, expected_pca));
     CHECK(probability == probabilities_of(expected_pca));
   };

@@ -27,7 +27,7 @@ struct Hand_built
 {
   Point_coordinates points;
   std::vector<Boundary_criteria> criteria;
-  Boundary_classification classification;
+  Boundary_candidates candidates;
 };
 
 /// Adds a point with probability 1, r_p = 1 and both max-angle vertices = itself.
@@ -41,9 +41,9 @@ Point_id add_point(Hand_built& cloud, const std::array<double, 3>& x, bool bound
   criteria.max_angle_vertices = {p, p};
   criteria.status = Criteria_status::regular;
   cloud.criteria.push_back(criteria);
-  cloud.classification.is_boundary.push_back(boundary ? 1 : 0);
+  cloud.candidates.is_candidate.push_back(boundary ? 1 : 0);
   if (boundary)
-    cloud.classification.boundary_points.push_back(p);
+    cloud.candidates.ids.push_back(p);
   return p;
 }
 
@@ -139,8 +139,8 @@ TEST_CASE("build_boundary_graph: a ring closes once iff it is long enough", "[lo
 
   SECTION("minimum n - 1: the closing edge's other path has n - 1 edges, the ring closes")
   {
-    const Boundary_graph graph = build_boundary_graph(ring.points, ring.criteria,
-                                                      ring.classification, epsilon_for(n - 1, 1));
+    const Boundary_graph graph =
+        build_boundary_graph(ring.points, ring.criteria, ring.candidates, epsilon_for(n - 1, 1));
     CHECK(graph.minimum_loop_edges() == n - 1);
     CHECK(graph.mean_edge_length() == Approx(1));
     CHECK(graph.number_of_points() == n);
@@ -162,7 +162,7 @@ TEST_CASE("build_boundary_graph: a ring closes once iff it is long enough", "[lo
   SECTION("a much smaller minimum: still exactly one closing edge")
   {
     const Boundary_graph graph =
-        build_boundary_graph(ring.points, ring.criteria, ring.classification, epsilon_for(3, 1));
+        build_boundary_graph(ring.points, ring.criteria, ring.candidates, epsilon_for(3, 1));
     CHECK(graph.minimum_loop_edges() == 3);
     REQUIRE(edge_list(graph) == order);
     CHECK(std::count_if(graph.edges().begin(), graph.edges().end(),
@@ -172,8 +172,8 @@ TEST_CASE("build_boundary_graph: a ring closes once iff it is long enough", "[lo
   SECTION("minimum n and more: the last edge would close a shorter loop, it is dropped")
   {
     for (std::size_t minimum : {n, n + 5}) {
-      const Boundary_graph graph = build_boundary_graph(
-          ring.points, ring.criteria, ring.classification, epsilon_for(minimum, 1));
+      const Boundary_graph graph = build_boundary_graph(ring.points, ring.criteria, ring.candidates,
+                                                        epsilon_for(minimum, 1));
       CHECK(graph.minimum_loop_edges() == minimum);
       CHECK(edge_list(graph) == std::vector<Edge>(order.begin(), order.end() - 1));
       for (const Boundary_edge& e : graph.edges())
@@ -186,16 +186,16 @@ TEST_CASE("build_boundary_graph: a ring closes once iff it is long enough", "[lo
   {
     // 2 pi eps / d = 5.5: a minimum of 6, and of 11 with factor 2 (the ring still closes).
     Boundary_graph_options options;
-    CHECK(build_boundary_graph(ring.points, ring.criteria, ring.classification, epsilon_for(6, 1),
+    CHECK(build_boundary_graph(ring.points, ring.criteria, ring.candidates, epsilon_for(6, 1),
                                options)
               .minimum_loop_edges() == 6);
     options.loop_length_factor = 2;
-    const Boundary_graph graph = build_boundary_graph(
-        ring.points, ring.criteria, ring.classification, epsilon_for(6, 1), options);
+    const Boundary_graph graph = build_boundary_graph(ring.points, ring.criteria, ring.candidates,
+                                                      epsilon_for(6, 1), options);
     CHECK(graph.minimum_loop_edges() == 11);
     CHECK(graph.edges().size() == n);
     options.loop_length_factor = 2.2; // 12.1: ceil 13, the ring stays open
-    CHECK(build_boundary_graph(ring.points, ring.criteria, ring.classification, epsilon_for(6, 1),
+    CHECK(build_boundary_graph(ring.points, ring.criteria, ring.candidates, epsilon_for(6, 1),
                                options)
               .edges()
               .size() == n - 1);
@@ -211,8 +211,8 @@ TEST_CASE("build_boundary_graph: Kruskal's order is ascending w_total, ties by (
   const std::vector<Edge> order = {{0, 1}, {0, 11}, {1, 2},  {4, 5},   {5, 6}, {6, 7},
                                    {7, 8}, {8, 9},  {9, 10}, {10, 11}, {2, 3}, {3, 4}};
   {
-    const Boundary_graph graph = build_boundary_graph(ring.points, ring.criteria,
-                                                      ring.classification, epsilon_for(n - 1, 1));
+    const Boundary_graph graph =
+        build_boundary_graph(ring.points, ring.criteria, ring.candidates, epsilon_for(n - 1, 1));
     REQUIRE(edge_list(graph) == order);
     CHECK(graph.edges().back().closes_cycle);
     CHECK(graph.edges()[n - 2].probability_weight == Approx(0.2));
@@ -221,7 +221,7 @@ TEST_CASE("build_boundary_graph: Kruskal's order is ascending w_total, ties by (
   {
     // Not closing: the heaviest edge of the ring is the one left out.
     const Boundary_graph graph =
-        build_boundary_graph(ring.points, ring.criteria, ring.classification, epsilon_for(n, 1));
+        build_boundary_graph(ring.points, ring.criteria, ring.candidates, epsilon_for(n, 1));
     CHECK(edge_list(graph) == std::vector<Edge>(order.begin(), order.end() - 1));
   }
 }
@@ -245,7 +245,7 @@ TEST_CASE("build_boundary_graph: valid edges join boundary points to their max-a
   cloud.criteria[to_inside].max_angle_vertices = {inside, to_inside};
 
   const Boundary_graph graph =
-      build_boundary_graph(cloud.points, cloud.criteria, cloud.classification, epsilon_for(11, 1));
+      build_boundary_graph(cloud.points, cloud.criteria, cloud.candidates, epsilon_for(11, 1));
   std::set<Edge> expected;
   for (Point_id p = 0; p < 12; ++p)
     expected.insert({std::min<Point_id>(p, (p + 1) % 12), std::max<Point_id>(p, (p + 1) % 12)});
@@ -277,7 +277,7 @@ TEST_CASE("build_boundary_graph: weights and the eligibility thresholds", "[loop
     }
     ring.points[4][1] = 1.3; // unequal lengths
     const Boundary_graph graph =
-        build_boundary_graph(ring.points, ring.criteria, ring.classification, epsilon_for(3, 1));
+        build_boundary_graph(ring.points, ring.criteria, ring.candidates, epsilon_for(3, 1));
     REQUIRE(graph.edges().size() == 12);
     double total_length = 0;
     for (const Boundary_edge& e : graph.edges()) {
@@ -317,13 +317,13 @@ TEST_CASE("build_boundary_graph: weights and the eligibility thresholds", "[loop
 
     const auto kept = [&](const Boundary_graph_options& options) {
       const std::vector<Edge> edges = edge_list(
-          build_boundary_graph(cloud.points, cloud.criteria, cloud.classification, 1, options));
+          build_boundary_graph(cloud.points, cloud.criteria, cloud.candidates, 1, options));
       return std::set<Edge>(edges.begin(), edges.end());
     };
     CHECK(kept({}) == std::set<Edge>{probable, near, mixed});
     {
       const Boundary_graph graph =
-          build_boundary_graph(cloud.points, cloud.criteria, cloud.classification, 1);
+          build_boundary_graph(cloud.points, cloud.criteria, cloud.candidates, 1);
       CHECK(graph.mean_edge_length() == Approx((0.5 + 2.9 + 2.7) / 3));
     }
     Boundary_graph_options lenient;
@@ -349,7 +349,7 @@ TEST_CASE("build_boundary_graph: equals a brute-force replay; every cycle is lon
   const std::size_t n = points.size();
   test::Random random(11);
   std::vector<Boundary_criteria> criteria(n);
-  Boundary_classification classification;
+  Boundary_candidates candidates;
   for (Point_id p = 0; p < n; ++p) {
     const auto row = neighborhood.graph.neighbors(p);
     REQUIRE(row.size() >= 2);
@@ -361,17 +361,17 @@ TEST_CASE("build_boundary_graph: equals a brute-force replay; every cycle is lon
     criteria[p].max_angle_vertices = {row[random.next() % row.size()],
                                       row[random.next() % row.size()]};
     const bool boundary = random.uniform() < 0.8;
-    classification.is_boundary.push_back(boundary ? 1 : 0);
+    candidates.is_candidate.push_back(boundary ? 1 : 0);
     if (boundary)
-      classification.boundary_points.push_back(p);
+      candidates.ids.push_back(p);
   }
   const double epsilon = 1.2;
-  const Boundary_graph graph = build_boundary_graph(points, criteria, classification, epsilon);
+  const Boundary_graph graph = build_boundary_graph(points, criteria, candidates, epsilon);
 
   // The replay: eligible edges by the header's formulas, sorted, each kept when it joins two
   // components or its ends are at least minimum_loop_edges apart in what was kept.
   std::set<Edge> valid;
-  for (Point_id p : classification.boundary_points)
+  for (Point_id p : candidates.ids)
     for (Point_id q : criteria[p].max_angle_vertices)
       if (q != p)
         valid.insert({std::min(p, q), std::max(p, q)});
@@ -445,38 +445,37 @@ TEST_CASE("build_boundary_graph: rejects bad arguments", "[loops]")
   const Hand_built ring = square_ring();
   const auto build = [&ring](const Point_coordinates& points,
                              const std::vector<Boundary_criteria>& criteria,
-                             const Boundary_classification& classification, double epsilon,
+                             const Boundary_candidates& candidates, double epsilon,
                              const Boundary_graph_options& options = {}) {
-    return build_boundary_graph(points, criteria, classification, epsilon, options);
+    return build_boundary_graph(points, criteria, candidates, epsilon, options);
   };
-  CHECK_NOTHROW(build(ring.points, ring.criteria, ring.classification, 1));
+  CHECK_NOTHROW(build(ring.points, ring.criteria, ring.candidates, 1));
   const Point_coordinates fewer(ring.points.begin(), ring.points.end() - 1);
-  CHECK_THROWS_AS(build(fewer, ring.criteria, ring.classification, 1), std::invalid_argument);
+  CHECK_THROWS_AS(build(fewer, ring.criteria, ring.candidates, 1), std::invalid_argument);
   const std::vector<Boundary_criteria> fewer_criteria(ring.criteria.begin(),
                                                       ring.criteria.end() - 1);
-  CHECK_THROWS_AS(build(ring.points, fewer_criteria, ring.classification, 1),
-                  std::invalid_argument);
-  Boundary_classification short_flags = ring.classification;
-  short_flags.is_boundary.pop_back();
+  CHECK_THROWS_AS(build(ring.points, fewer_criteria, ring.candidates, 1), std::invalid_argument);
+  Boundary_candidates short_flags = ring.candidates;
+  short_flags.is_candidate.pop_back();
   CHECK_THROWS_AS(build(ring.points, ring.criteria, short_flags, 1), std::invalid_argument);
   for (double epsilon : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()})
-    CHECK_THROWS_AS(build(ring.points, ring.criteria, ring.classification, epsilon),
+    CHECK_THROWS_AS(build(ring.points, ring.criteria, ring.candidates, epsilon),
                     std::invalid_argument);
   for (double bad : {0.0, -1.0, std::nan("")}) {
     Boundary_graph_options options;
     options.max_total_weight = bad;
-    CHECK_THROWS_AS(build(ring.points, ring.criteria, ring.classification, 1, options),
+    CHECK_THROWS_AS(build(ring.points, ring.criteria, ring.candidates, 1, options),
                     std::invalid_argument);
     options = {};
     options.max_probability_weight = bad;
-    CHECK_THROWS_AS(build(ring.points, ring.criteria, ring.classification, 1, options),
+    CHECK_THROWS_AS(build(ring.points, ring.criteria, ring.candidates, 1, options),
                     std::invalid_argument);
     options = {};
     options.loop_length_factor = bad;
-    CHECK_THROWS_AS(build(ring.points, ring.criteria, ring.classification, 1, options),
+    CHECK_THROWS_AS(build(ring.points, ring.criteria, ring.candidates, 1, options),
                     std::invalid_argument);
   }
   std::vector<Boundary_criteria> out_of_range = ring.criteria;
   out_of_range[3].max_angle_vertices[1] = static_cast<Point_id>(ring.points.size());
-  CHECK_THROWS_AS(build(ring.points, out_of_range, ring.classification, 1), std::invalid_argument);
+  CHECK_THROWS_AS(build(ring.points, out_of_range, ring.candidates, 1), std::invalid_argument);
 }

@@ -28,7 +28,7 @@ void check_two_holes(const Topology& topology, std::size_t n)
   CHECK(topology.persistence.betti_0 == 1);
   CHECK(topology.persistence.betti_1 == 2);
   CHECK(topology.boundaries.size() == 2);
-  CHECK(topology.neighborhood.scale.k == 12);
+  CHECK(topology.neighborhood.scale.k == Neighborhood_options().k);
   CHECK(topology.neighborhood.scale.epsilon ==
         Approx(2.5 * topology.neighborhood.scale.average_spacing));
 }
@@ -62,11 +62,11 @@ TEST_CASE("compute_topology: vector of pairs through a point map, another kernel
   std::vector<Point_with_normal> points;
   for (const auto& p : cloud)
     points.emplace_back(Kernel::Point_3(p[0], p[1], p[2]), Kernel::Vector_3(0, 0, 1));
-  Topology_options options;
+  Detection_options options;
   options.reduction = Reduction::plain;
   const Topology topology = compute_topology(
-      points, options,
-      CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>()));
+      points, holes3d::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                  .detection_options(options));
   check_two_holes(topology, cloud.size());
 
   // The same points as a plain vector of Epick points give the same essential edges.
@@ -84,10 +84,8 @@ TEST_CASE("compute_topology: an explicit radius and k are used as given", "[pipe
   std::vector<Kernel::Point_3> points;
   for (const auto& p : test::circle(120, 10.0))
     points.emplace_back(p[0], p[1], p[2]);
-  Topology_options options;
-  options.epsilon = 1.5;
-  options.k = 4;
-  const Topology topology = compute_topology(points, options);
+  const Topology topology =
+      compute_topology(points, holes3d::parameters::neighbor_radius(1.5).number_of_neighbors(4));
   CHECK(topology.neighborhood.scale.epsilon == 1.5);
   CHECK(topology.neighborhood.scale.k == 4);
   CHECK(topology.persistence.betti_0 == 1);

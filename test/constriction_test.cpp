@@ -1,7 +1,7 @@
 // Loop constriction (ALGORITHMS.md section 5) through extract_topological_boundaries' shortcut
 // vertices, on a plane with holes and the max-angle vertices of its boundary criteria.
 #include <holes3d/core/boundary_criteria.h>
-#include <holes3d/core/hole_detection.h>
+#include <holes3d/core/detection.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/normals.h>
 #include <holes3d/core/persistence.h>
@@ -38,12 +38,12 @@ Constriction_case make_case()
   Constriction_case c;
   c.holes = {{8, 8, 3.5}, {21, 9, 3}, {14, 21, 4.5}};
   c.points = test::plane_with_holes(28, 1, c.holes, 7);
-  c.neighborhood = build_neighborhood(c.points, default_detection_neighborhood());
+  c.neighborhood = build_neighborhood(c.points, Neighborhood_options());
   c.complex = build_rips_complex_2(c.points, c.neighborhood.graph, c.neighborhood.scale.epsilon);
   c.persistence = compute_persistence(c.complex);
   const Normal_vectors normals = estimate_normals(c.points, c.neighborhood.graph);
   const std::vector<Boundary_criteria> criteria = compute_boundary_criteria(
-      c.points, c.neighborhood.graph, normals, default_detection_criteria());
+      c.points, c.neighborhood.graph, normals, Boundary_criteria_options());
   for (const Boundary_criteria& p : criteria)
     c.shortcuts.push_back(p.max_angle_vertices);
   return c;

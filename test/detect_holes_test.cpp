@@ -1,7 +1,7 @@
 // The one-call front end (detect_holes): hole types on whole clouds (ALGORITHMS.md section 7),
 // CGAL point ranges and kernels, user or estimated normals, the probability map, the report.
-#include <holes3d/tools/synthetic_scenes.h>
 #include <holes3d/detect_holes.h>
+#include <holes3d/tools/synthetic_scenes.h>
 
 #include "support/clouds.h"
 #include "support/loop_geometry.h"
@@ -82,7 +82,7 @@ bool around(const std::vector<Point_id>& loop, const test::Disc& disc)
 /// outer, nothing else.
 void check_plate_types(const Detection& detection)
 {
-  for (const Detected_hole& hole : detection.holes) {
+  for (const Detected_loop& hole : detection.loops) {
     double x = 0, y = 0, z = 0;
     for (Point_id p : hole.boundary().vertices) {
       x += plate().points[p][0];
@@ -94,9 +94,9 @@ void check_plate_types(const Detection& detection)
                   << " " << m << " at " << x / m << " " << y / m << " " << z / m << " rimless "
                   << hole.rimless << " empty " << hole.boundary().metrics.empty_radius);
   }
-  REQUIRE(detection.holes.size() == 3);
+  REQUIRE(detection.loops.size() == 3);
   std::size_t physical = 0, surface = 0, outer = 0;
-  for (const Detected_hole& hole : detection.holes) {
+  for (const Detected_loop& hole : detection.loops) {
     const std::vector<Point_id>& loop = hole.boundary().vertices;
     CHECK(hole.boundary().metrics.closed);
     if (around(loop, bore)) {
@@ -120,7 +120,7 @@ void check_plate_types(const Detection& detection)
 std::vector<std::vector<Point_id>> boundaries(const Detection& detection)
 {
   std::vector<std::vector<Point_id>> loops;
-  for (const Detected_hole& hole : detection.holes)
+  for (const Detected_loop& hole : detection.loops)
     loops.push_back(hole.boundary().vertices);
   return loops;
 }
@@ -132,21 +132,20 @@ TEST_CASE("detect_holes: a drilled plate's bore is physical, a dropout surface, 
 {
   SECTION("Point_set_3 (Epick), estimated normals")
   {
-    const Hole_report report = detect_holes(point_set(plate(), false));
+    const Detection report = detect_holes(point_set(plate(), false));
     CHECK_FALSE(report.user_normals);
-    check_plate_types(report.detection);
+    check_plate_types(report);
   }
   SECTION("vector of pairs (Simple_cartesian), the user's normals")
   {
     const std::vector<Oriented_point> points = oriented_points(plate());
-    const Hole_report report =
-        detect_holes(points, {},
-                     CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Oriented_point>())
-                         .normal_map(CGAL::Second_of_pair_property_map<Oriented_point>()));
+    const Detection report = detect_holes(
+        points, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Oriented_point>())
+                    .normal_map(CGAL::Second_of_pair_property_map<Oriented_point>()));
     CHECK(report.user_normals);
     // The user's normals are the ones used: exact, so the wall's dots are 0 to rounding.
-    CHECK(report.detection.normals == plate().normals);
-    check_plate_types(report.detection);
+    CHECK(report.per_point.normals == plate().normals);
+    check_plate_types(report);
   }
 }
 
@@ -157,23 +156,23 @@ TEST_CASE("detect_holes: a bore seen at an angle is physical against its opening
   // the bottom of the far half, and its own least-squares plane tilts towards the wall.
   const test::Oriented_cloud cloud =
       test::drilled_plate_scan(side, spacing, bore, 6, {}, 1, /*far_wall_only=*/true);
-  const auto bore_hole = [&](const Detection& detection) -> const Detected_hole& {
+  const auto bore_hole = [&](const Detection& detection) -> const Detected_loop& {
     const auto found =
-        std::find_if(detection.holes.begin(), detection.holes.end(),
-                     [](const Detected_hole& h) { return h.type != Loop_type::outer; });
-    REQUIRE(found != detection.holes.end());
+        std::find_if(detection.loops.begin(), detection.loops.end(),
+                     [](const Detected_loop& h) { return h.type != Loop_type::outer; });
+    REQUIRE(found != detection.loops.end());
     return *found;
   };
   Detection_options options;
   const Detection opening = detect_holes_in_coordinates(cloud.points, options, &cloud.normals);
-  REQUIRE(opening.holes.size() == 2);
-  const Detected_hole& hole = bore_hole(opening);
+  REQUIRE(opening.loops.size() == 2);
+  const Detected_loop& hole = bore_hole(opening);
   CHECK(hole.type == Loop_type::physical);
   CHECK(std::abs(hole.classification.hole_normal[2]) > 0.99);
 
   options.hole_plane = Hole_plane::boundary;
   const Detection own_plane = detect_holes_in_coordinates(cloud.points, options, &cloud.normals);
-  REQUIRE(own_plane.holes.size() == 2);
+  REQUIRE(own_plane.loops.size() == 2);
   CHECK(std::abs(bore_hole(own_plane).classification.hole_normal[2]) < 0.95);
 }
 
@@ -189,7 +188,7 @@ TEST_CASE("detect_holes: the bore of a watertight plate is a physical hole witho
   REQUIRE(std::abs(bore_truth.axis[2]) > 0.999);
   const Detection detection = detect_holes_in_coordinates(scene.points);
   std::size_t around_bore = 0;
-  for (const Detected_hole& hole : detection.holes)
+  for (const Detected_loop& hole : detection.loops)
     if (std::abs(test::winding_number(scene.points, hole.boundary().vertices, bore_truth.center[0],
                                       bore_truth.center[1])) == 1) {
       ++around_bore;
@@ -197,47 +196,46 @@ TEST_CASE("detect_holes: the bore of a watertight plate is a physical hole witho
       CHECK(hole.type == Loop_type::physical);
     }
   CHECK(around_bore == 1);
-  CHECK(std::none_of(detection.holes.begin(), detection.holes.end(),
-                     [](const Detected_hole& hole) { return hole.type == Loop_type::outer; }));
+  CHECK(std::none_of(detection.loops.begin(), detection.loops.end(),
+                     [](const Detected_loop& hole) { return hole.type == Loop_type::outer; }));
 }
 
 TEST_CASE("detect_holes: every range and kernel gives what the coordinates give", "[detect_holes]")
 {
   const Detection expected = detect_holes_in_coordinates(plate().points);
 
-  const Hole_report from_point_set = detect_holes(point_set(plate(), false));
-  CHECK(boundaries(from_point_set.detection) == boundaries(expected));
-  CHECK(from_point_set.detection.boundary_points == expected.boundary_points);
+  const Detection from_point_set = detect_holes(point_set(plate(), false));
+  CHECK(boundaries(from_point_set) == boundaries(expected));
+  CHECK(from_point_set.per_point.boundary_points == expected.per_point.boundary_points);
 
   // A Point_set_3 with a normal map uses it.
-  const Hole_report with_normals = detect_holes(point_set(plate(), true));
+  const Detection with_normals = detect_holes(point_set(plate(), true));
   CHECK(with_normals.user_normals);
-  CHECK(with_normals.detection.normals == plate().normals);
-  CHECK(boundaries(with_normals.detection) ==
+  CHECK(with_normals.per_point.normals == plate().normals);
+  CHECK(boundaries(with_normals) ==
         boundaries(detect_holes_in_coordinates(plate().points, {}, &plate().normals)));
 
   // Every parameter used, with the scale the data gave.
-  const Hole_report& report = from_point_set;
-  CHECK(report.parameters.neighborhood.epsilon == report.detection.scale.epsilon);
-  CHECK(report.parameters.neighborhood.epsilon > 0);
-  CHECK(report.parameters.neighborhood.k == 24);
-  CHECK(report.parameters.threshold == Detection_options().threshold);
-  REQUIRE(report.detection.beta_1);
-  CHECK(*report.detection.beta_1 == 2);
+  const Detection& report = from_point_set;
+  CHECK(report.options.neighborhood.epsilon == report.diagnostics.scale.epsilon);
+  CHECK(report.options.neighborhood.epsilon > 0);
+  CHECK(report.options.neighborhood.k == 24);
+  CHECK(report.options.threshold == Detection_options().threshold);
+  REQUIRE(report.diagnostics.betti_1);
+  CHECK(*report.diagnostics.betti_1 == 2);
 }
 
 TEST_CASE("detect_holes: the sequential and parallel tags give the same report", "[detect_holes]")
 {
   const Point_set points = point_set(plate(), false);
-  const Hole_report sequential = detect_holes<CGAL::Sequential_tag>(points);
-  const Hole_report parallel = detect_holes<CGAL::Parallel_if_available_tag>(points);
-  CHECK(boundaries(sequential.detection) == boundaries(parallel.detection));
-  CHECK(sequential.detection.boundary_points == parallel.detection.boundary_points);
-  CHECK(sequential.detection.normals == parallel.detection.normals);
-  CHECK(sequential.detection.warnings == parallel.detection.warnings);
-  for (std::size_t h = 0; h < sequential.detection.holes.size(); ++h)
-    CHECK(sequential.detection.holes[h].classification.dots ==
-          parallel.detection.holes[h].classification.dots);
+  const Detection sequential = detect_holes<CGAL::Sequential_tag>(points);
+  const Detection parallel = detect_holes<CGAL::Parallel_if_available_tag>(points);
+  CHECK(boundaries(sequential) == boundaries(parallel));
+  CHECK(sequential.per_point.boundary_points == parallel.per_point.boundary_points);
+  CHECK(sequential.per_point.normals == parallel.per_point.normals);
+  CHECK(sequential.diagnostics.warnings == parallel.diagnostics.warnings);
+  for (std::size_t h = 0; h < sequential.loops.size(); ++h)
+    CHECK(sequential.loops[h].classification.dots == parallel.loops[h].classification.dots);
 }
 
 TEST_CASE("detect_holes: boundary_probability_map receives every point's probability",
@@ -245,32 +243,31 @@ TEST_CASE("detect_holes: boundary_probability_map receives every point's probabi
 {
   Point_set points = point_set(plate(), false);
   auto probability = points.add_property_map<double>("boundary_probability", -1.0).first;
-  const Hole_report report =
-      detect_holes(points, {}, holes3d::parameters::boundary_probability_map(probability));
-  REQUIRE(report.detection.criteria.size() == points.size());
+  const Detection report =
+      detect_holes(points, holes3d::parameters::boundary_probability_map(probability));
+  REQUIRE(report.per_point.criteria.size() == points.size());
   std::size_t id = 0;
   for (Point_set::Index item : points)
-    CHECK(probability[item] == report.detection.criteria[id++].probability);
+    CHECK(probability[item] == report.per_point.criteria[id++].probability);
 
-  // Appended to CGAL's parameters: the normals are the user's and Pi is still written.
+  // Chained with another parameter: the normals are the user's and Pi is still written.
   Point_set oriented = point_set(plate(), true);
   auto appended_probability = oriented.add_property_map<float>("boundary_probability", -1.0f).first;
-  const Hole_report appended =
-      detect_holes(oriented, {},
-                   holes3d::parameters::boundary_probability_map(
-                       appended_probability, CGAL::parameters::normal_map(oriented.normal_map())));
+  const Detection appended =
+      detect_holes(oriented, holes3d::parameters::normal_map(oriented.normal_map())
+                                 .boundary_probability_map(appended_probability));
   CHECK(appended.user_normals);
   id = 0;
   for (Point_set::Index item : oriented)
     CHECK(appended_probability[item] ==
-          static_cast<float>(appended.detection.criteria[id++].probability));
+          static_cast<float>(appended.per_point.criteria[id++].probability));
 }
 
 TEST_CASE("detect_holes: warnings and bad input", "[detect_holes]")
 {
   SECTION("clean cloud: no warnings")
   {
-    CHECK(detect_holes(point_set(plate(), false)).detection.warnings.empty());
+    CHECK(detect_holes(point_set(plate(), false)).diagnostics.warnings.empty());
   }
   SECTION("an isolated point is named")
   {
@@ -278,7 +275,7 @@ TEST_CASE("detect_holes: warnings and bad input", "[detect_holes]")
     cloud.points.push_back({18, 18, 15});
     cloud.normals.push_back({0, 0, 1});
     const std::vector<std::string> warnings =
-        detect_holes(point_set(cloud, false)).detection.warnings;
+        detect_holes(point_set(cloud, false)).diagnostics.warnings;
     CHECK(std::count_if(warnings.begin(), warnings.end(), [](const std::string& w) {
             return w.find("1 point has no neighbour within the radius") != std::string::npos;
           }) == 1);

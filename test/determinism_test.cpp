@@ -1,7 +1,7 @@
 // Determinism of the detection: the same cloud in another point order gives the same holes,
 // mapped through the permutation (exactly on a jittered plane; up to equal-weight ties on an
 // exact grid).
-#include <holes3d/core/hole_detection.h>
+#include <holes3d/core/detection.h>
 
 #include "support/clouds.h"
 
@@ -53,7 +53,7 @@ using Hole_key = std::pair<Loop_type, std::vector<Point_id>>;
 std::set<Hole_key> holes_of(const Detection& detection, const std::vector<Point_id>& original_id)
 {
   std::set<Hole_key> holes;
-  for (const Detected_hole& hole : detection.holes) {
+  for (const Detected_loop& hole : detection.loops) {
     std::vector<Point_id> loop;
     for (Point_id p : hole.boundary().vertices)
       loop.push_back(original_id[p]);
@@ -83,10 +83,10 @@ void check_permutation_invariance(const Point_coordinates& points, Detection_met
     CAPTURE(seed, to_string(method));
     CHECK(holes_of(detection, original_id) == expected);
     std::set<Point_id> boundary;
-    for (Point_id p : detection.boundary_points)
+    for (Point_id p : detection.per_point.boundary_points)
       boundary.insert(original_id[p]);
-    CHECK(boundary ==
-          std::set<Point_id>(reference.boundary_points.begin(), reference.boundary_points.end()));
+    CHECK(boundary == std::set<Point_id>(reference.per_point.boundary_points.begin(),
+                                         reference.per_point.boundary_points.end()));
   }
 }
 
@@ -127,7 +127,7 @@ TEST_CASE("detect_holes_in_coordinates: a permuted exact grid gives the same hol
   // their types, the hole's loop exactly, and the border within one diagonal spacing.
   const Point_coordinates grid = test::plane_with_holes(24, 1, {{12, 12, 4.5}}, 1, 0);
   const Detection reference = detect_holes_in_coordinates(grid);
-  REQUIRE(reference.holes.size() == 2);
+  REQUIRE(reference.loops.size() == 2);
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
     const std::vector<Point_id> original_id = shuffled_ids(grid.size(), seed);
     Point_coordinates permuted;
@@ -135,12 +135,12 @@ TEST_CASE("detect_holes_in_coordinates: a permuted exact grid gives the same hol
       permuted.push_back(grid[p]);
     const Detection detection = detect_holes_in_coordinates(permuted);
     CAPTURE(seed);
-    REQUIRE(detection.holes.size() == reference.holes.size());
-    for (const Detected_hole& expected : reference.holes) {
+    REQUIRE(detection.loops.size() == reference.loops.size());
+    for (const Detected_loop& expected : reference.loops) {
       const auto same_type = std::find_if(
-          detection.holes.begin(), detection.holes.end(),
-          [&expected](const Detected_hole& hole) { return hole.type == expected.type; });
-      REQUIRE(same_type != detection.holes.end());
+          detection.loops.begin(), detection.loops.end(),
+          [&expected](const Detected_loop& hole) { return hole.type == expected.type; });
+      REQUIRE(same_type != detection.loops.end());
       std::vector<Point_id> loop;
       for (Point_id p : same_type->boundary().vertices)
         loop.push_back(original_id[p]);

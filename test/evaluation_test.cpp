@@ -1,8 +1,8 @@
 // The holebench scores on hand-made detections of a unit grid with two square holes, whose
 // values follow from counting grid points: perfect, empty, everything, a shifted loop, a loop
 // over two holes, open loops, votes and a hole given by its axis only.
-#include <holes3d/tools/evaluation.h>
 #include <holes3d/core/spacing.h>
+#include <holes3d/tools/evaluation.h>
 
 #include <catch2/catch.hpp>
 
@@ -97,7 +97,7 @@ struct Two_holes
                      {hole(0, Loop_type::outer, rim_outer), hole(1, Loop_type::surface, rim_a),
                       hole(2, Loop_type::physical, rim_b)}};
 
-  std::vector<Detected_loop> perfect_loops() const
+  std::vector<Scored_loop> perfect_loops() const
   {
     return {
         {Loop_type::outer, rim_outer}, {Loop_type::surface, rim_a}, {Loop_type::physical, rim_b}};
@@ -121,7 +121,7 @@ TEST_CASE("median_nearest_neighbor_spacing: grid, duplicates and too few points"
 TEST_CASE("evaluate_detection: perfect detection scores 1 everywhere", "[evaluation]")
 {
   const Two_holes scene;
-  const std::vector<Detected_loop> loops = scene.perfect_loops();
+  const std::vector<Scored_loop> loops = scene.perfect_loops();
   const Evaluation e =
       evaluate_detection(scene.grid.points(), scene.truth,
                          union_of({scene.rim_a, scene.rim_b, scene.rim_outer}), loops);
@@ -157,7 +157,7 @@ TEST_CASE("evaluate_detection: empty detection recalls nothing and has no false 
 {
   const Two_holes scene;
   const Evaluation e = evaluate_detection(scene.grid.points(), scene.truth, std::vector<Point_id>{},
-                                          std::vector<Detected_loop>{});
+                                          std::vector<Scored_loop>{});
   CHECK(e.boundary.detected == 0);
   CHECK_FALSE(e.boundary.precision.has_value()); // nothing detected: undefined
   CHECK(*e.boundary.recall == 0);
@@ -199,9 +199,8 @@ TEST_CASE("evaluate_detection: a loop shifted beyond the tolerance is a false lo
   const Two_holes scene;
   // Ring A moved 12 up: 5 or more from every rim.
   const std::vector<Point_id> shifted = scene.grid.ring(scene.ring_a, 0, 12);
-  const Evaluation e =
-      evaluate_detection(scene.grid.points(), scene.truth, std::nullopt,
-                         std::vector<Detected_loop>{{Loop_type::surface, shifted}});
+  const Evaluation e = evaluate_detection(scene.grid.points(), scene.truth, std::nullopt,
+                                          std::vector<Scored_loop>{{Loop_type::surface, shifted}});
   CHECK(e.boundary_from_loops);
   CHECK(e.boundary.true_positives == 0);
   CHECK(*e.boundary.precision == 0);
@@ -224,7 +223,7 @@ TEST_CASE("evaluate_detection: one loop over two holes is a merged false loop", 
   REQUIRE(scene.rim_a.size() == scene.rim_b.size());
   const std::vector<Point_id> both = union_of({scene.rim_a, scene.rim_b});
   const Evaluation e = evaluate_detection(scene.grid.points(), scene.truth, std::nullopt,
-                                          std::vector<Detected_loop>{{Loop_type::surface, both}});
+                                          std::vector<Scored_loop>{{Loop_type::surface, both}});
   REQUIRE(e.loops.size() == 1);
   CHECK_FALSE(e.loops[0].match.has_value());
   CHECK(*e.loops[0].best_fraction == Approx(0.5));
@@ -249,7 +248,7 @@ TEST_CASE("evaluate_detection: closure and continuity of open loops", "[evaluati
   gap_of_2.resize(scene.rim_a.size() - 1); // last kept (7, 8)
   const Evaluation e = evaluate_detection(
       scene.grid.points(), scene.truth, std::nullopt,
-      std::vector<Detected_loop>{{Loop_type::surface, gap_of_5}, {Loop_type::surface, gap_of_2}});
+      std::vector<Scored_loop>{{Loop_type::surface, gap_of_5}, {Loop_type::surface, gap_of_2}});
   REQUIRE(e.loops.size() == 2);
   CHECK(e.loops[0].closing_gap == Approx(5));
   CHECK_FALSE(e.loops[0].closed);
@@ -272,7 +271,7 @@ TEST_CASE("evaluate_detection: the type is the size-weighted vote, accept_types 
   // Hole A: 28 points say physical, 8 say surface. Hole B: outer, accepted by accept_types.
   scene.truth.holes[2].accept_types = {Loop_type::physical, Loop_type::outer};
   const Evaluation e = evaluate_detection(scene.grid.points(), scene.truth, std::nullopt,
-                                          std::vector<Detected_loop>{
+                                          std::vector<Scored_loop>{
                                               {Loop_type::surface, part},
                                               {Loop_type::physical, scene.rim_a},
                                               {Loop_type::outer, scene.rim_b},
@@ -290,7 +289,7 @@ TEST_CASE("evaluate_detection: the type is the size-weighted vote, accept_types 
   // A small fragment matches too (the README's caveat): its coverage tells.
   const Evaluation fragment =
       evaluate_detection(scene.grid.points(), scene.truth, std::nullopt,
-                         std::vector<Detected_loop>{{Loop_type::surface, part}});
+                         std::vector<Scored_loop>{{Loop_type::surface, part}});
   CHECK(fragment.matched_holes == 1);
   CHECK(fragment.matched_covered == 0);
   // The 8 points, (7..14, 6), cover 12 of the 28: the bottom side, (14, 7..8), (7, 7..8).
@@ -308,7 +307,7 @@ TEST_CASE("evaluate_detection: a hole given by its axis matches a loop winding o
   scene.truth.holes = {axis_only};
   std::vector<Point_id> twice = union_of({scene.rim_a, scene.rim_a});
   const Evaluation e = evaluate_detection(scene.grid.points(), scene.truth, std::nullopt,
-                                          std::vector<Detected_loop>{
+                                          std::vector<Scored_loop>{
                                               {Loop_type::physical, scene.rim_a},
                                               {Loop_type::physical, twice},
                                               {Loop_type::physical, scene.rim_b},
@@ -332,7 +331,7 @@ TEST_CASE("evaluate_detection: crease rims are neutral, optional holes are not c
   Two_holes scene;
   scene.truth.holes[1].rim_role = Rim_role::crease;
   scene.truth.holes[2].optional = true;
-  const std::vector<Detected_loop> loops = scene.perfect_loops();
+  const std::vector<Scored_loop> loops = scene.perfect_loops();
   const Evaluation e =
       evaluate_detection(scene.grid.points(), scene.truth, union_of({scene.rim_a}), loops);
   CHECK(e.boundary.neutral == scene.rim_a.size());
@@ -353,7 +352,7 @@ TEST_CASE("evaluate_detection: bad arguments", "[evaluation]")
       evaluate_detection(scene.grid.points(), scene.truth, std::vector<Point_id>{n}, std::nullopt),
       std::invalid_argument);
   CHECK_THROWS_AS(evaluate_detection(scene.grid.points(), scene.truth, std::nullopt,
-                                     std::vector<Detected_loop>{{Loop_type::surface, {}}}),
+                                     std::vector<Scored_loop>{{Loop_type::surface, {}}}),
                   std::invalid_argument);
   Ground_truth bad_rim = scene.truth;
   bad_rim.holes[0].rim.push_back(n);

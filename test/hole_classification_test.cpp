@@ -45,7 +45,7 @@ TEST_CASE("longest_cyclic_chain: a run that wraps past the end joins the first",
 
 TEST_CASE("classify_dot_array: surface, unknown, thresholds and bad input", "[classification]")
 {
-  Classification_options thesis;
+  Hole_classification_options thesis;
   thesis.surface_rule = Surface_rule::parallel_chain;
   CHECK(classify_dot_array({0.99, 0.98, 0.97, 0.2, 0.99}, thesis).type == Loop_type::surface);
   // A wrapped orthogonal chain of 2 in 8 (25 %) is physical; of 1 in 8 it is not.
@@ -54,7 +54,7 @@ TEST_CASE("classify_dot_array: surface, unknown, thresholds and bad input", "[cl
   CHECK(classify_dot_array({0.1, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6}, thesis).type ==
         Loop_type::unknown);
   CHECK(classify_dot_array({0.1, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6}).type == Loop_type::surface);
-  Classification_options strict = thesis;
+  Hole_classification_options strict = thesis;
   strict.chain_fraction = 0.5;
   CHECK(classify_dot_array({0.1, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.2}, strict).type ==
         Loop_type::unknown);
@@ -62,7 +62,7 @@ TEST_CASE("classify_dot_array: surface, unknown, thresholds and bad input", "[cl
   CHECK(classify_dot_array({}, thesis).type == Loop_type::unknown);
   CHECK_THROWS_AS(classify_dot_array({0.5, 1.5}), std::invalid_argument);
   CHECK_THROWS_AS(classify_dot_array({0.5, std::nan("")}), std::invalid_argument);
-  Classification_options bad;
+  Hole_classification_options bad;
   bad.angle_degrees = 60;
   CHECK_THROWS_AS(classify_dot_array({0.5}, bad), std::invalid_argument);
   bad = {};

@@ -47,7 +47,7 @@ TEST_CASE("build_neighborhood: average spacing equals CGAL's compute_average_spa
   const Neighborhood neighborhood = build_neighborhood(points, {});
   CHECK(neighborhood.scale.average_spacing == Approx(expected).epsilon(1e-12));
   CHECK(neighborhood.scale.epsilon == Approx(2.5 * expected).epsilon(1e-12));
-  CHECK(neighborhood.scale.k == 12);
+  CHECK(neighborhood.scale.k == Neighborhood_options().k);
 }
 
 TEST_CASE("build_neighborhood: symmetric union of k nearest and epsilon ball",

@@ -1,110 +1,132 @@
 // The whole method in one call (ALGORITHMS.md sections 0-7) in the CGAL idiom: a point range
-// read through property maps, a concurrency tag, named parameters; a report value back.
+// read through property maps, a concurrency tag, named parameters; a Detection back.
 #ifndef HOLES3D_DETECT_HOLES_H
 #define HOLES3D_DETECT_HOLES_H
 
-#include <holes3d/core/hole_detection.h>
-#include <holes3d/internal/point_coordinates.h>
+#include <holes3d/core/detection.h>
+#include <holes3d/internal/named_parameters.h>
 #include <holes3d/internal/user_normals.h>
+#include <holes3d/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/tags.h>
-
-#include <boost/property_map/property_map.hpp>
 
 #include <optional>
 #include <type_traits>
 
 namespace holes3d {
 
-namespace internal_np {
-/// The tag of holes3d::parameters::boundary_probability_map.
-enum boundary_probability_map_t { boundary_probability_map };
-} // namespace internal_np
-
-namespace parameters {
-
-/// Named parameter: a writable property map, keyed by the range's value type, that receives the
-/// boundary probability Pi of every point.
-template <class ProbabilityMap>
-CGAL::Named_function_parameters<ProbabilityMap, internal_np::boundary_probability_map_t>
-boundary_probability_map(const ProbabilityMap& map)
-{
-  return {map};
-}
-
-/// The same, appended to other named parameters: CGAL's own parameters have no member for it
-/// (`boundary_probability_map(map, CGAL::parameters::normal_map(normals))`).
-template <class ProbabilityMap, class T, class Tag, class Base>
-CGAL::Named_function_parameters<ProbabilityMap, internal_np::boundary_probability_map_t,
-                                CGAL::Named_function_parameters<T, Tag, Base>>
-boundary_probability_map(const ProbabilityMap& map,
-                         const CGAL::Named_function_parameters<T, Tag, Base>& others)
-{
-  return {map, others};
-}
-
-} // namespace parameters
-
-/// What detect_holes found, and with what.
-struct Hole_report
-{
-  /// Every parameter used: the caller's, with the radius and k the data gave
-  /// (neighborhood.epsilon and neighborhood.k as in detection.scale).
-  Detection_options parameters;
-  /// Whether the normals came from the user (a normal map) or were estimated.
-  bool user_normals = false;
-  /// The holes (types, boundaries, metrics, classification details), beta's, per-point results,
-  /// timings and warnings.
-  Detection detection;
-};
-
-/// Finds the holes of `points`, their boundaries, and whether each is a surface hole, a
-/// physical hole or the outer border of the scan.
+/// \ingroup PkgHoles3dFunctions
+/// Finds the holes of `points` and the outer borders of the scan: their boundaries (point ids
+/// in loop order), metrics, and whether each hole is a surface hole or a physical hole.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
 ///         `CGAL::Parallel_if_available_tag`; every tag gives the same result.
-/// \param points a random-access range; ids in the report are positions in it.
-/// \param parameters the method's options; the defaults are the measured ones (doc/design.md).
-/// \param np optional named parameters:
-///   - `point_map`: the position of an element; default the identity on the value type (and
-///     the point map of a `CGAL::Point_set_3`).
-///   - `normal_map`: the user's normals (any non-zero length, orientation ignored), used
-///     instead of estimated ones. Default: none — a `CGAL::Point_set_3` uses its own normal map
-///     when it has one (`has_normal_map()`), other ranges get PCA normals.
-///   - `holes3d::parameters::boundary_probability_map`: receives Pi per point.
-/// Any kernel whose coordinates convert with `CGAL::to_double` works.
-/// \throws std::invalid_argument for fewer than 2 points, invalid options, or a user normal that
-///         is zero or not finite.
+/// \tparam PointRange a random-access range; ids in the result are positions in it.
+/// \param points the cloud, at least 2 points.
+/// \param options every knob of the method (Detection_options; the defaults are the measured
+///        ones, doc/design.md). The overload without it uses the defaults.
+/// \param np an optional sequence of named parameters among the ones listed below; any other
+///        does not compile.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{point_map}
+///     \cgalParamDescription{a property map associating points to the elements of `points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3` of a
+///                    kernel whose coordinates `CGAL::to_double` converts}
+///     \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{normal_map}
+///     \cgalParamDescription{the user's normals (any non-zero length, orientation ignored),
+///                           used instead of estimated ones}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Vector_3`}
+///     \cgalParamDefault{none: PCA normals are estimated; a `CGAL::Point_set_3` uses its own
+///                       normal map when `has_normal_map()`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{neighbor_radius}
+///     \cgalParamDescription{epsilon, the radius of the neighbourhoods and of the Rips complex
+///                           (the neighbourhood is the epsilon-ball united with the k nearest:
+///                           k is not a cap)}
+///     \cgalParamType{a floating-point type; 0 means the default}
+///     \cgalParamDefault{2.5 x the average spacing}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_neighbors}
+///     \cgalParamDescription{k, the nearest neighbours every neighbourhood holds}
+///     \cgalParamType{an integer type, at least 1}
+///     \cgalParamDefault{24}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{boundary_threshold}
+///     \cgalParamDescription{tau: a point whose boundary probability and whose max-angle
+///                           vertices' probabilities exceed it is a boundary candidate}
+///     \cgalParamType{a floating-point type in [0, 1]}
+///     \cgalParamDefault{0.3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{detection_method}
+///     \cgalParamDescription{which evidence makes the loops}
+///     \cgalParamType{`holes3d::Detection_method`}
+///     \cgalParamDefault{`Detection_method::combined`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{detection_options}
+///     \cgalParamDescription{all options at once; the four parameters above override it}
+///     \cgalParamType{`holes3d::Detection_options`}
+///     \cgalParamDefault{`options`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{callback}
+///     \cgalParamDescription{called as each stage starts with the fraction of the run done;
+///                           returning false cancels the run, which then returns a Detection
+///                           with `interrupted` set and no results}
+///     \cgalParamType{`std::function<bool(double)>`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{boundary_probability_map}
+///     \cgalParamDescription{receives the boundary probability Pi of every point}
+///     \cgalParamType{a model of `WritablePropertyMap` keyed by the range's value type (a
+///                    `Point_set_3` index) with a floating-point value}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// What is exact: point-in-polygon and ray-crossing decisions use CGAL's exact predicates
+/// (Epick) on the projected coordinates; coordinates are converted to double once, so with an
+/// exact kernel they are rounded first. Everything else is double arithmetic. An Epeck range
+/// gives the same result as its Epick copy. `geom_traits` is not taken (it does not compile):
+/// the kernel is the point type's; holes3d/loop_geometry.h gives a loop's centre, normal and
+/// plane in it.
+/// \returns the loops (holes and outer borders), per-point results and diagnostics, with the
+///          options used (the radius and k the data gave).
+/// \throws std::invalid_argument for fewer than 2 points, invalid options or parameters, or a
+///         user normal that is zero or not finite.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
-Hole_report detect_holes(const PointRange& points, const Detection_options& parameters = {},
-                         const NamedParameters& np = CGAL::parameters::default_values())
+Detection detect_holes(const PointRange& points, const Detection_options& options,
+                       const NamedParameters& np = CGAL::parameters::default_values())
 {
-  constexpr Execution execution = internal::execution_of<ConcurrencyTag>();
+  HOLES3D_CHECK_NAMED_PARAMETERS(NamedParameters, "detect_holes", CGAL::internal_np::point_t,
+                                 CGAL::internal_np::normal_t, CGAL::internal_np::neighbor_radius_t,
+                                 CGAL::internal_np::callback_t, internal_np::number_of_neighbors_t,
+                                 internal_np::boundary_threshold_t, internal_np::detection_method_t,
+                                 internal_np::detection_options_t,
+                                 internal_np::boundary_probability_map_t);
   const Point_coordinates coordinates = internal::copy_point_coordinates(points, np);
   const std::optional<Normal_vectors> normals = internal::copy_user_normals(points, np);
+  Detection detection = detect_holes_in_coordinates(
+      coordinates, internal::detection_options_from(np, options, "detect_holes"),
+      normals ? &*normals : nullptr, internal::execution_of<ConcurrencyTag>(),
+      internal::progress_from(np));
+  if (!detection.interrupted)
+    internal::put_probabilities(points, detection.per_point.criteria, np);
+  return detection;
+}
 
-  Hole_report report;
-  report.detection = detect_holes_in_coordinates(coordinates, parameters,
-                                                 normals ? &*normals : nullptr, execution);
-  report.user_normals = normals.has_value();
-  report.parameters = parameters;
-  report.parameters.neighborhood.epsilon = report.detection.scale.epsilon;
-  report.parameters.neighborhood.k = report.detection.scale.k;
-
-  if constexpr (!CGAL::parameters::is_default_parameter<
-                    NamedParameters, internal_np::boundary_probability_map_t>::value) {
-    auto probability_map =
-        CGAL::parameters::get_parameter(np, internal_np::boundary_probability_map);
-    using Value = typename boost::property_traits<decltype(probability_map)>::value_type;
-    static_assert(std::is_floating_point<Value>::value,
-                  "detect_holes: boundary_probability_map must have a floating-point value");
-    std::size_t id = 0;
-    for (const auto& item : points)
-      put(probability_map, item, static_cast<Value>(report.detection.criteria[id++].probability));
-  }
-  return report;
+/// \ingroup PkgHoles3dFunctions
+/// detect_holes with the default options (named parameters may still set them).
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
+          class NamedParameters = CGAL::parameters::Default_named_parameters,
+          class = std::enable_if_t<!std::is_same_v<NamedParameters, Detection_options>>>
+Detection detect_holes(const PointRange& points,
+                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return detect_holes<ConcurrencyTag>(points, Detection_options(), np);
 }
 
 } // namespace holes3d

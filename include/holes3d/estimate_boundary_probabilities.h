@@ -6,14 +6,11 @@
 #include <holes3d/core/boundary_criteria.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/normals.h>
-#include <holes3d/internal/point_coordinates.h>
+#include <holes3d/internal/named_parameters.h>
 #include <holes3d/internal/user_normals.h>
+#include <holes3d/parameters.h>
 
-#include <CGAL/Named_function_parameters.h>
-#include <CGAL/property_map.h>
 #include <CGAL/tags.h>
-
-#include <boost/property_map/property_map.hpp>
 
 #include <stdexcept>
 #include <string>
@@ -22,37 +19,54 @@
 
 namespace holes3d {
 
-/// Computes the boundary criteria of every point and writes its boundary probability Pi to
-/// `probability_map`.
+/// \ingroup PkgHoles3dFunctions
+/// Computes the boundary criteria of every point (the boundary probability Pi and its parts)
+/// with the defaults of detect_holes.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
 ///         `CGAL::Parallel_if_available_tag`; every tag gives the same result.
-/// \tparam ProbabilityMap a writable property map keyed by the range's value type (a
-///         `CGAL::Point_set_3` index, or the element of a vector) with a floating-point value.
 /// \param points a random-access range; ids are positions in it.
-/// \param graph the symmetric k-epsilon-NN graph of the same points (build_neighborhood).
-/// \param options criterion weights and the shape kernel width.
+/// \param graph the neighbourhood graph of the same points (build_neighborhood).
 /// \param np optional named parameters:
-///   - `point_map`: the position of an element; default the identity on the value type (and
-///     the point map of a `CGAL::Point_set_3`).
-///   - `normal_map`: the user's normals (any non-zero length, orientation ignored); they replace
-///     the estimation. Default: none, so PCA normals of `graph` are used — a `CGAL::Point_set_3`
-///     uses its own normal map when it has one (`has_normal_map()`).
-/// \return the criteria of every point, in id order (parts, max-angle vertices, r_p), which the
-///         later stages (classify_boundary_points, edge weights) read.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{point_map}
+///     \cgalParamDescription{a property map associating points to the elements of `points`}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Point_3`}
+///     \cgalParamDefault{`CGAL::Identity_property_map`, or the point map of a `CGAL::Point_set_3`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{normal_map}
+///     \cgalParamDescription{the user's normals (any non-zero length, orientation ignored),
+///                           used instead of estimated ones}
+///     \cgalParamType{a model of `ReadablePropertyMap` whose value type is a `Vector_3`}
+///     \cgalParamDefault{none: PCA normals of `graph`; a `CGAL::Point_set_3` uses its own
+///                       normal map when `has_normal_map()`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{boundary_probability_map}
+///     \cgalParamDescription{receives Pi per point}
+///     \cgalParamType{a model of `WritablePropertyMap` keyed by the range's value type (a
+///                    `Point_set_3` index) with a floating-point value}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{detection_options}
+///     \cgalParamDescription{its `criteria` (weights and kernel widths) are used}
+///     \cgalParamType{`holes3d::Detection_options`}
+///     \cgalParamDefault{`Detection_options()`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \return the criteria of every point, in id order (Pi, its parts, max-angle vertices, r_p),
+///         which the later stages (select_boundary_candidates, the boundary graph) read.
 /// \throws std::invalid_argument if `graph` does not have one row per point, a user normal is
-///         zero or not finite, or the weights are invalid.
-template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class ProbabilityMap,
+///         zero or not finite, or the options are invalid.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<Boundary_criteria>
 estimate_boundary_probabilities(const PointRange& points, const Neighborhood_graph& graph,
-                                ProbabilityMap probability_map,
-                                const Boundary_criteria_options& options = {},
                                 const NamedParameters& np = CGAL::parameters::default_values())
 {
-  static_assert(
-      std::is_floating_point<typename boost::property_traits<ProbabilityMap>::value_type>::value,
-      "estimate_boundary_probabilities: ProbabilityMap must have a floating-point value");
+  HOLES3D_CHECK_NAMED_PARAMETERS(NamedParameters, "estimate_boundary_probabilities",
+                                 CGAL::internal_np::point_t, CGAL::internal_np::normal_t,
+                                 internal_np::boundary_probability_map_t,
+                                 internal_np::detection_options_t);
   constexpr Execution execution = internal::execution_of<ConcurrencyTag>();
   const Point_coordinates coordinates = internal::copy_point_coordinates(points, np);
   if (graph.number_of_points() != coordinates.size())
@@ -61,13 +75,11 @@ estimate_boundary_probabilities(const PointRange& points, const Neighborhood_gra
                                 std::to_string(coordinates.size()));
   const Normal_vectors normals =
       internal::user_or_estimated_normals(points, coordinates, graph, np, execution);
+  const Detection_options options =
+      internal::detection_options_from(np, {}, "estimate_boundary_probabilities");
   std::vector<Boundary_criteria> criteria =
-      compute_boundary_criteria(coordinates, graph, normals, options, execution);
-  std::size_t id = 0;
-  for (const auto& item : points)
-    put(probability_map, item,
-        static_cast<typename boost::property_traits<ProbabilityMap>::value_type>(
-            criteria[id++].probability));
+      compute_boundary_criteria(coordinates, graph, normals, options.criteria, execution);
+  internal::put_probabilities(points, criteria, np);
   return criteria;
 }
 

@@ -1,11 +1,10 @@
 #include "cloud_input.h"
 
-#include "average_spacing.h"
+#include "arguments.h"
 #include "budget.h"
 #include "graph_estimate.h"
 
-#include "arguments.h"
-
+#include <holes3d/core/spacing.h>
 #include <holes3d/io/read_point_cloud.h>
 
 #include <cmath>

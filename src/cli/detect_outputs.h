@@ -1,28 +1,43 @@
-// The contents of the four files a detect run writes (see `holes3d detect --help`).
+// The files a detect run writes into its output directory: their names, what they hold, and
+// their contents.
 #ifndef HOLES3D_CLI_DETECT_OUTPUTS_H
 #define HOLES3D_CLI_DETECT_OUTPUTS_H
 
-#include "detect_report.h"
+#include "run_record.h"
 
-#include <holes3d/core/hole_detection.h>
-#include <holes3d/core/types.h>
+#include <holes3d/core/detection.h>
 
 #include <string>
+#include <vector>
 
 namespace holes3d::cli {
 
+/// The names of the files other commands read back (evaluate --detected).
+constexpr const char* boundary_file_name = "boundary.txt";
+constexpr const char* loops_file_name = "loops.txt";
+
+struct Output_file_description
+{
+  const char* name;
+  /// For `holes3d detect --help`.
+  const char* description;
+  std::string (*content)(const Run_record& record, const Point_coordinates& points,
+                         const Detection& detection);
+};
+
+/// boundary.txt, loops.txt, report.json and points.ply, in that order.
+const std::vector<Output_file_description>& detect_output_files();
+
 /// boundary.txt: one boundary point id per line, ascending.
 std::string boundary_text(const Detection& detection);
-
-/// loops.txt: one line per loop, "TYPE i1 i2 ..." with the chosen boundary's vertices in loop
-/// order.
+/// loops.txt: one line per loop, "TYPE i1 i2 ..." with the reported boundary's vertices in
+/// loop order.
 std::string loops_text(const Detection& detection);
-
-/// report.json: the parameters, counts, timings and, per loop, its three boundaries.
-std::string report_json(const Detect_report& report, const Detection& detection);
-
-/// points.ply: binary little-endian PLY of the points (float x y z), their probability, boundary
-/// flag, loop id and a colour that shows them.
+/// report.json: the run, every option used, the diagnostics and every loop with its three
+/// boundaries and their metrics.
+std::string report_json(const Run_record& record, const Detection& detection);
+/// points.ply: binary little-endian PLY of the points (float x y z), their probability,
+/// boundary flag, loop id and a colour that shows them.
 std::string points_ply(const Point_coordinates& points, const Detection& detection);
 
 } // namespace holes3d::cli

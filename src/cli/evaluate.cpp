@@ -2,12 +2,13 @@
 
 #include "arguments.h"
 #include "cloud_input.h"
+#include "detect_outputs.h"
+
+#include <holes3d/io/read_point_cloud.h>
 #include <holes3d/tools/detection_files.h>
 #include <holes3d/tools/evaluation_report.h>
 #include <holes3d/tools/ground_truth.h>
 #include <holes3d/tools/reference_mesh.h>
-
-#include <holes3d/io/read_point_cloud.h>
 
 #include <filesystem>
 #include <iostream>
@@ -18,9 +19,6 @@ namespace holes3d::cli {
 using namespace holes3d::tools;
 
 namespace {
-
-constexpr const char* boundary_name = "boundary.txt";
-constexpr const char* loops_name = "loops.txt";
 
 void print(const Ground_truth& ground_truth, const Evaluation& evaluation,
            const std::vector<std::string>& warnings,
@@ -49,17 +47,17 @@ void evaluate_ground_truth_file(const Evaluate_options& options)
   std::error_code error;
   if (!std::filesystem::is_directory(directory, error))
     throw Usage_error("--detected " + options.detected + ": not a directory");
-  const std::string boundary_path = (directory / boundary_name).string();
-  const std::string loops_path = (directory / loops_name).string();
+  const std::string boundary_path = (directory / boundary_file_name).string();
+  const std::string loops_path = (directory / loops_file_name).string();
   const bool has_boundary = std::filesystem::exists(boundary_path, error);
   const bool has_loops = std::filesystem::exists(loops_path, error);
   if (!has_boundary && !has_loops)
-    throw Usage_error("--detected " + options.detected + ": holds neither " + boundary_name +
-                      " nor " + loops_name);
+    throw Usage_error("--detected " + options.detected + ": holds neither " + boundary_file_name +
+                      " nor " + loops_file_name);
 
   std::vector<std::string> warnings;
   std::optional<std::vector<Point_id>> boundary;
-  std::optional<std::vector<Detected_loop>> loops;
+  std::optional<std::vector<Scored_loop>> loops;
   if (has_boundary)
     boundary = read_boundary_file(boundary_path, points.size(), warnings);
   if (has_loops)
@@ -78,11 +76,12 @@ void evaluate_reference_mesh(const Evaluate_options& options)
                    Execution::parallel);
   const Detection detection =
       detect_holes_in_coordinates(scene.points, options.detection, nullptr, Execution::parallel);
-  std::vector<Detected_loop> loops;
-  for (const Detected_hole& hole : detection.holes)
-    loops.push_back({hole.type, hole.boundary().vertices});
-  const Evaluation evaluation = evaluate_detection(
-      scene.points, scene.ground_truth, detection.boundary_points, loops, options.evaluation);
+  std::vector<Scored_loop> loops;
+  for (const Detected_loop& loop : detection.loops)
+    loops.push_back({loop.type, loop.boundary().vertices});
+  const Evaluation evaluation =
+      evaluate_detection(scene.points, scene.ground_truth, detection.per_point.boundary_points,
+                         loops, options.evaluation);
   print(scene.ground_truth, evaluation, scene.warnings,
         {{"reference", options.reference},
          {"cloud_source",

@@ -4,8 +4,8 @@
 #ifndef HOLES3D_CLI_EVALUATE_H
 #define HOLES3D_CLI_EVALUATE_H
 
+#include <holes3d/core/detection_options.h>
 #include <holes3d/tools/evaluation.h>
-#include <holes3d/core/hole_detection.h>
 
 #include <cstddef>
 #include <string>

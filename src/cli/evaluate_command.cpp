@@ -1,14 +1,11 @@
 #include "evaluate_command.h"
 
 #include "arguments.h"
+#include "cloud_options.h"
 #include "evaluate.h"
 
 #include <optional>
 #include <vector>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/global_control.h>
-#endif
 
 namespace holes3d::cli {
 
@@ -152,12 +149,7 @@ void run_evaluate_command(const Evaluate_arguments& arguments)
   const Evaluate_options options = checked(arguments);
   const std::size_t threads =
       arguments.threads.empty() ? 0 : parse_positive_integer("--threads", arguments.threads);
-#ifdef CGAL_LINKED_WITH_TBB
-  std::optional<tbb::global_control> parallelism;
-  if (threads > 0)
-    parallelism.emplace(tbb::global_control::max_allowed_parallelism, threads);
-#endif
-  static_cast<void>(threads);
+  const Thread_limit limit(threads);
   run_evaluate(options);
 }
 

@@ -256,25 +256,25 @@ std::vector<Boundary_criteria> compute_boundary_criteria(const Point_coordinates
   return result;
 }
 
-Boundary_classification classify_boundary_points(const std::vector<Boundary_criteria>& criteria,
-                                                 double threshold)
+Boundary_candidates select_boundary_candidates(const std::vector<Boundary_criteria>& criteria,
+                                               double threshold)
 {
   if (!(threshold >= 0 && threshold <= 1))
-    throw std::invalid_argument("classify_boundary_points: threshold must be in [0, 1], got " +
+    throw std::invalid_argument("select_boundary_candidates: threshold must be in [0, 1], got " +
                                 std::to_string(threshold));
-  Boundary_classification result;
-  result.is_boundary.assign(criteria.size(), 0);
+  Boundary_candidates result;
+  result.is_candidate.assign(criteria.size(), 0);
   for (std::size_t p = 0; p < criteria.size(); ++p) {
     const Boundary_criteria& c = criteria[p];
     for (Point_id vertex : c.max_angle_vertices)
       if (vertex >= criteria.size())
-        throw std::invalid_argument("classify_boundary_points: max-angle vertex " +
+        throw std::invalid_argument("select_boundary_candidates: max-angle vertex " +
                                     std::to_string(vertex) + " of point " + std::to_string(p) +
                                     " is not a point id");
     if (c.probability > threshold && criteria[c.max_angle_vertices[0]].probability > threshold &&
         criteria[c.max_angle_vertices[1]].probability > threshold) {
-      result.is_boundary[p] = 1;
-      result.boundary_points.push_back(static_cast<Point_id>(p));
+      result.is_candidate[p] = 1;
+      result.ids.push_back(static_cast<Point_id>(p));
     }
   }
   return result;

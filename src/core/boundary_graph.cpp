@@ -118,15 +118,15 @@ Boundary_graph::Boundary_graph(std::size_t number_of_points, std::vector<Boundar
 
 Boundary_graph build_boundary_graph(const Point_coordinates& points,
                                     const std::vector<Boundary_criteria>& criteria,
-                                    const Boundary_classification& classification, double epsilon,
+                                    const Boundary_candidates& candidates, double epsilon,
                                     const Boundary_graph_options& options)
 {
   const std::size_t n = points.size();
-  if (criteria.size() != n || classification.is_boundary.size() != n)
+  if (criteria.size() != n || candidates.is_candidate.size() != n)
     throw std::invalid_argument("build_boundary_graph: " + std::to_string(n) + " points, " +
                                 std::to_string(criteria.size()) + " criteria, " +
-                                std::to_string(classification.is_boundary.size()) +
-                                " classification flags");
+                                std::to_string(candidates.is_candidate.size()) +
+                                " candidate flags");
   check_positive(epsilon, "epsilon");
   check_positive(options.max_total_weight, "max_total_weight");
   check_positive(options.max_probability_weight, "max_probability_weight");
@@ -134,7 +134,7 @@ Boundary_graph build_boundary_graph(const Point_coordinates& points,
 
   // Valid edges: a boundary point to each of its max-angle vertices.
   std::vector<std::pair<Point_id, Point_id>> valid;
-  for (Point_id p : classification.boundary_points)
+  for (Point_id p : candidates.ids)
     for (Point_id q : criteria[p].max_angle_vertices)
       if (q != p) {
         if (q >= n)

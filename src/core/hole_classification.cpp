@@ -57,7 +57,7 @@ Dot_chain longest_cyclic_chain(const std::vector<bool>& flags)
 }
 
 Hole_classification classify_dot_array(const std::vector<double>& dots,
-                                       const Classification_options& options)
+                                       const Hole_classification_options& options)
 {
   if (!(options.angle_degrees > 0 && options.angle_degrees <= 45))
     throw std::invalid_argument("classify_dot_array: angle_degrees must be in (0, 45], got " +
@@ -94,7 +94,7 @@ Hole_classification classify_dot_array(const std::vector<double>& dots,
 
 Hole_classification classify_hole(const Point_coordinates& points, const Normal_vectors& normals,
                                   const std::vector<Point_id>& loop,
-                                  const Classification_options& options,
+                                  const Hole_classification_options& options,
                                   const std::vector<Point_id>* plane_loop)
 {
   if (normals.size() != points.size())

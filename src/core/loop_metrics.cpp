@@ -44,6 +44,15 @@ Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_gr
                           const std::vector<Point_id>& loop, double spacing,
                           double closure_distance)
 {
+  internal::Point_marks marks(points.size());
+  return measure_loop(points, graph, probabilities, loop, spacing, closure_distance, marks);
+}
+
+Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_graph& graph,
+                          const std::vector<double>& probabilities,
+                          const std::vector<Point_id>& loop, double spacing,
+                          double closure_distance, internal::Point_marks& marks)
+{
   const std::size_t n = points.size();
   if (graph.number_of_points() != n || probabilities.size() != n)
     throw std::invalid_argument("measure_loop: " + std::to_string(n) + " points, a graph on " +
@@ -122,7 +131,6 @@ Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_gr
   metrics.data_side_spread /= double(m);
 
   // The patch the loop bounds: reached from the loop through points projecting inside.
-  internal::Point_marks marks(n);
   internal::Projected_points patch = internal::grow_patch(
       points, loop, frame, polygon, [&graph](Point_id p) { return graph.neighbors(p); }, marks);
   const std::vector<Point_2> interior(patch.positions.begin() + static_cast<std::ptrdiff_t>(m),

@@ -33,7 +33,6 @@
 #include <tbb/enumerable_thread_specific.h>
 #endif
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -54,10 +53,10 @@ namespace {
 using internal::crosses_ray;
 using internal::distance;
 using internal::fit_plane;
+using internal::Gap;
 using internal::Kernel;
 using internal::Plane_frame;
 using internal::Point_2;
-using internal::Gap;
 using internal::Polygon_2;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
@@ -204,8 +203,8 @@ Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex
   // and on a flat patch a round gap of radius < epsilon / 2 cannot carry an essential class: its
   // rim points lie within epsilon of each other, so they span a clique of the complex, which
   // fills it.
-  analysis.gaps = internal::find_gaps(region.positions, region.ids, polygon,
-                                      complex.epsilon() / 2, complex.epsilon());
+  analysis.gaps = internal::find_gaps(region.positions, region.ids, polygon, complex.epsilon() / 2,
+                                      complex.epsilon());
   return analysis;
 }
 

@@ -16,7 +16,7 @@ def f32(x):
     return struct.unpack("<f", struct.pack("<f", x))[0]
 
 
-# A 40 x 40 jittered grid of step 1 with a hole of radius 8 in the middle: beta0 = 1, beta1 = 1.
+# A 40 x 40 jittered grid of step 1 with a hole of radius 8 in the middle: betti_0 = 1, betti_1 = 1.
 points = []
 for i in range(40):
     for j in range(40):

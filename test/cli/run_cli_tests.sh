@@ -173,18 +173,18 @@ else
   keys_ok=$(tail -n 1 "$tmp/out" | python3 -c '
 import json, sys
 d = json.loads(sys.stdin.read())
-need = ["points", "spacing", "radius", "k", "edges", "triangles", "beta0", "beta1",
+need = ["points", "spacing", "radius", "k", "edges", "triangles", "betti_0", "betti_1",
         "essential_edges", "seconds"]
 seconds = ["read", "neighborhood", "rips", "persistence", "total"]
 ok = all(k in d for k in need) and all(k in d["seconds"] for k in seconds)
-ok = ok and d["beta0"] == 1 and d["beta1"] == 1 and d["points"] == int(sys.argv[1])
+ok = ok and d["betti_0"] == 1 and d["betti_1"] == 1 and d["points"] == int(sys.argv[1])
 ok = ok and len(d["essential_edges"]) == 1
 ok = ok and all(0 <= u < v < d["points"] for u, v in d["essential_edges"])
 print("yes" if ok else "no: " + json.dumps(d))' "$n")
-  if [ "$keys_ok" = yes ]; then pass "binary PLY: JSON keys, beta0 = 1, beta1 = 1"; else fail "binary PLY: JSON" "$keys_ok"; fi
+  if [ "$keys_ok" = yes ]; then pass "binary PLY: JSON keys, betti_0 = 1, betti_1 = 1"; else fail "binary PLY: JSON" "$keys_ok"; fi
   if grep -q '^holes3d: reading' "$tmp/err"; then
     fail "no progress lines off a terminal" "$(cat "$tmp/err")"
-  elif grep -q 'beta1 *1' "$tmp/err"; then
+  elif grep -q 'betti_1 *1' "$tmp/err"; then
     pass "summary on stderr, no progress lines off a terminal"
   else
     fail "summary on stderr" "$(cat "$tmp/err")"
@@ -210,7 +210,7 @@ else
 fi
 
 run betti "$in/duplicates.xyz"
-if [ "$rc" -eq 0 ] && [ "$(json_field beta1)" = 1 ] && [ "$(json_field beta0)" = 1 ]; then
+if [ "$rc" -eq 0 ] && [ "$(json_field betti_1)" = 1 ] && [ "$(json_field betti_0)" = 1 ]; then
   pass "duplicate points accepted"
 else
   fail "duplicate points" "rc $rc: $(head -c 300 "$tmp/err")"
@@ -244,7 +244,7 @@ for line in lines:
     ids = [int(w) for w in words[1:]]
     if len(ids) < 3 or len(set(ids)) != len(ids) or not all(0 <= i < n for i in ids):
         problems.append("bad ids " + line[:80])
-if d.get("cycles") != 1 or d.get("not_holes") != 0 or d.get("beta1") != 1:
+if d.get("cycles") != 1 or d.get("not_holes") != 0 or d.get("betti_1") != 1:
     problems.append("json " + json.dumps(d))
 print("; ".join(problems) or "ok")
 PY
@@ -294,22 +294,36 @@ for text in open(os.path.join(out, "loops.txt")).read().splitlines():
 if len(loops) < min_loops:
     problems.append("%d loops, expected at least %d" % (len(loops), min_loops))
 report = json.load(open(os.path.join(out, "report.json")))
-keys = ["cloud", "points", "spacing", "radius", "default_radius", "k", "threshold", "method",
-        "boundary", "criteria", "graph", "outer_occupancy", "min_hole_radius_factor", "threads",
-        "beta0", "beta1", "counts", "seconds", "holes"]
+keys = ["cloud", "points", "threads", "normals", "default_radius", "options", "diagnostics",
+        "seconds", "loops"]
 problems += ["report.json: no " + k for k in keys if k not in report]
+# Every field the structs document (Detection_options, Detection_diagnostics, Loop_metrics).
+option_keys = ["neighborhood", "criteria", "threshold", "graph", "method", "boundary",
+               "reduction", "hole_classification", "hole_plane", "outer_occupancy",
+               "min_hole_radius_factor", "rimless_min_radius_factor", "open_chain_factor"]
+diagnostic_keys = ["scale", "sampling_irregularity", "betti_0", "betti_1", "graph_edges",
+                   "boundary_graph_edges", "searches", "candidates", "boundary_points",
+                   "open_chains", "warnings"]
+metric_keys = ["vertex_count", "mean_probability", "interior_points", "interior_occupancy",
+               "data_side", "data_side_spread", "empty_radius", "centre", "length", "area",
+               "plane_rms", "longest_step", "closed", "plane_point", "plane_normal"]
 if not problems:
-    if report["points"] != n or len(report["holes"]) != len(loops):
-        problems.append("report.json: points or holes do not match")
-    if report["counts"]["boundary_points"] != len(boundary):
+    problems += ["report.json: no options." + k for k in option_keys if k not in report["options"]]
+    problems += ["report.json: no diagnostics." + k for k in diagnostic_keys
+                 if k not in report["diagnostics"]]
+if not problems:
+    if report["points"] != n or len(report["loops"]) != len(loops):
+        problems.append("report.json: points or loops do not match")
+    if report["diagnostics"]["boundary_points"] != len(boundary):
         problems.append("report.json: boundary_points")
-    for entry, (kind, ids) in zip(report["holes"], loops):
+    for entry, (kind, ids) in zip(report["loops"], loops):
         chosen = entry.get(entry["chosen"])
         if entry["type"] != kind or chosen is None or chosen["vertices"] != ids:
-            problems.append("report.json: hole %d is not loops.txt's" % entry["index"])
+            problems.append("report.json: loop %d is not loops.txt's" % entry["index"])
         for boundary_kind in ("minimal", "search", "constricted"):
-            if boundary_kind in entry and "closed" not in entry[boundary_kind]["metrics"]:
-                problems.append("report.json: no metrics")
+            if boundary_kind in entry:
+                problems += ["report.json: no metrics." + k for k in metric_keys
+                             if k not in entry[boundary_kind]["metrics"]]
     for stage in ("read", "neighborhood", "total"):
         if stage not in report["seconds"]:
             problems.append("report.json: no seconds." + stage)
@@ -387,8 +401,8 @@ if [ "$rc" -ne 0 ]; then
 else
   check=$(check_detect_dir "$in/det/cloud.holes" "$n" "$(tail -n 1 "$tmp/out")" 2)
   if [ "$check" = ok ]; then pass "detect: default directory NAME.holes, four consistent files"; else fail "detect: default directory" "$check"; fi
-  if [ "$(json_field beta1)" = 1 ] && [ "$(json_field holes)" -ge 1 ]; then
-    pass "detect: beta1 = 1, at least one hole"
+  if [ "$(json_field betti_1)" = 1 ] && [ "$(json_field holes)" -ge 1 ]; then
+    pass "detect: betti_1 = 1, at least one hole"
   else
     fail "detect: the hole" "$(tail -n 1 "$tmp/out")"
   fi
@@ -429,14 +443,18 @@ else
   check=$(python3 - "$in/det/options/report.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
+o = d["options"]
+got = {"method": o["method"], "boundary": o["boundary"], "threshold": o["threshold"],
+       "radius": o["neighborhood"]["epsilon"], "k": o["neighborhood"]["k"],
+       "default_radius": d["default_radius"], "betti_0": d["diagnostics"]["betti_0"],
+       "betti_1": d["diagnostics"]["betti_1"],
+       "surface_rule": o["hole_classification"]["surface_rule"], "hole_plane": o["hole_plane"],
+       "warnings": isinstance(d["diagnostics"]["warnings"], list)}
 want = {"method": "feature", "boundary": "search", "threshold": 0.25, "radius": 2.2, "k": 8,
-        "default_radius": False, "beta0": None, "beta1": None}
-bad = {k: d.get(k) for k, v in want.items() if d.get(k) != v}
-bad.update({"chosen": h["chosen"] for h in d["holes"] if h["chosen"] != "search"})
-if d["classification"]["surface_rule"] != "parallel_chain":
-    bad["surface_rule"] = d["classification"]["surface_rule"]
-if d["hole_plane"] != "boundary" or not isinstance(d["warnings"], list):
-    bad["hole_plane/warnings"] = [d["hole_plane"], d["warnings"]]
+        "default_radius": False, "betti_0": None, "betti_1": None,
+        "surface_rule": "parallel_chain", "hole_plane": "boundary", "warnings": True}
+bad = {k: got[k] for k, v in want.items() if got[k] != v}
+bad.update({"chosen": h["chosen"] for h in d["loops"] if h["chosen"] != "search"})
 print("ok" if not bad else json.dumps(bad))
 PY
 )
@@ -531,8 +549,8 @@ expect_betti() {
   run betti "$@"
   if [ "$rc" -ne 0 ]; then
     fail "$name" "exit code $rc: $(head -c 400 "$tmp/err")"
-  elif [ "$(json_field beta0)" != "$b0" ] || [ "$(json_field beta1)" != "$b1" ]; then
-    fail "$name" "beta0 $(json_field beta0), beta1 $(json_field beta1), expected $b0, $b1"
+  elif [ "$(json_field betti_0)" != "$b0" ] || [ "$(json_field betti_1)" != "$b1" ]; then
+    fail "$name" "betti_0 $(json_field betti_0), betti_1 $(json_field betti_1), expected $b0, $b1"
   elif ! grep -Eq -- "$pattern" "$tmp/err" && ! { [ "$pattern" = '^$' ] && [ ! -s "$tmp/err" ]; }; then
     fail "$name" "stderr does not match /$pattern/: $(head -c 400 "$tmp/err")"
   else
@@ -544,8 +562,8 @@ whole_cloud="warning: --radius 1e\+09 spans the whole cloud: every pair of point
 # Coordinates near 1e9 (doubles): the same complex, the same boundary points and loops as the
 # cloud at the origin.
 run betti "$in/offset_1e9.ply"
-offset_result=$(json_result | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("beta0","beta1","edges","triangles","essential_edges")])')
-reference_result=$(echo "$reference" | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("beta0","beta1","edges","triangles","essential_edges")])')
+offset_result=$(json_result | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("betti_0","betti_1","edges","triangles","essential_edges")])')
+reference_result=$(echo "$reference" | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("betti_0","betti_1","edges","triangles","essential_edges")])')
 if [ "$rc" -eq 0 ] && [ "$offset_result" = "$reference_result" ]; then
   pass "offset 1e9: betti gives the complex of the cloud at the origin"
 else
@@ -560,25 +578,25 @@ expect_detect "offset 1e9: detect gives the boundary points and loops of the clo
 expect_error "identical points: betti" "identical.xyz: the average spacing is 0 \(each point coincides with its 6 nearest neighbours\); pass --radius" \
   betti "$in/identical.xyz"
 expect_error "identical points: detect" "identical.xyz: the average spacing is 0" detect "$in/identical.xyz" --out "$in/d_identical"
-expect_betti "identical points, --radius 1: betti beta0 = 1, beta1 = 0, a warning" 1 0 \
+expect_betti "identical points, --radius 1: betti betti_0 = 1, betti_1 = 0, a warning" 1 0 \
   "warning: --radius 1 spans the whole cloud" "$in/identical.xyz" --radius 1 -q
 expect_detect "identical points, --radius 1: detect finds no loop" \
   "(loops or boundary) and 'loops %s' % loops" detect "$in/identical.xyz" --radius 1 -q --out "$in/d_identical"
 
 # Collinear points: connected, no loop.
-expect_betti "collinear: betti beta0 = 1, beta1 = 0" 1 0 '^$' "$in/collinear.xyz" -q
+expect_betti "collinear: betti betti_0 = 1, betti_1 = 0" 1 0 '^$' "$in/collinear.xyz" -q
 expect_detect "collinear: detect finds no loop" "(loops or boundary) and 'loops %s' % loops" \
   detect "$in/collinear.xyz" -q --out "$in/d_collinear"
 
 # An exact 30 x 30 grid (ids i * 30 + j): every distance ties; one outer loop on the border.
-expect_betti "flat grid: betti beta0 = 1, beta1 = 0" 1 0 '^$' "$in/flat_grid.xyz" -q
+expect_betti "flat grid: betti betti_0 = 1, betti_1 = 0" 1 0 '^$' "$in/flat_grid.xyz" -q
 expect_detect "flat grid: detect finds one outer loop, within one spacing of the border" \
   "(len(loops) != 1 or loops[0][0] != 'outer' or len(loops[0][1]) < 100 or \
     any(min(i // 30, i % 30, 29 - i // 30, 29 - i % 30) > 1 for i in loops[0][1])) and 'loops %s' % loops" \
   detect "$in/flat_grid.xyz" -q --out "$in/d_grid"
 
 # Two copies of the cloud far apart: two components, and each copy has the loops of the other.
-expect_betti "two clusters: betti beta0 = 2, beta1 = 2" 2 2 '^$' "$in/two_clusters.ply" -q
+expect_betti "two clusters: betti betti_0 = 2, betti_1 = 2" 2 2 '^$' "$in/two_clusters.ply" -q
 expect_detect "two clusters: detect finds the same loops in both (ids shifted by $n)" \
   "(len(loops) != 4 or sorted(t for t, l in loops) != ['outer', 'outer', 'surface', 'surface'] or \
     sorted((t, canonical([i - $n for i in l])) for t, l in loops if min(l) >= $n) != \
@@ -596,9 +614,9 @@ if [ ! -e "$in/d_tiny" ] && [ ! -e "$in/d_tiny.txt" ]; then pass "tiny radius: n
 
 # A radius spanning a small cloud: the complete graph, allowed with a warning.
 run betti "$in/small_circle.xyz" --radius 1e9 -q
-if [ "$rc" -eq 0 ] && [ "$(json_field beta0)" = 1 ] && [ "$(json_field beta1)" = 0 ] &&
+if [ "$rc" -eq 0 ] && [ "$(json_field betti_0)" = 1 ] && [ "$(json_field betti_1)" = 0 ] &&
   [ "$(json_field edges)" = 780 ] && grep -Eq -- "$whole_cloud" "$tmp/err"; then
-  pass "huge radius: betti on 40 points gives the complete graph (780 edges), beta1 = 0, a warning"
+  pass "huge radius: betti on 40 points gives the complete graph (780 edges), betti_1 = 0, a warning"
 else
   fail "huge radius: betti" "rc $rc: $(tail -n 1 "$tmp/out" | head -c 300) $(head -c 300 "$tmp/err")"
 fi
@@ -611,7 +629,7 @@ expect_error "huge radius: detect refused on $n points" "--radius 1e\+09 would p
 
 # ---------------------------------------------------------------- --max-memory
 expect_error "--max-memory 1M: default radius refused" "the default radius \(2.5 x spacing, about 2.44\) would need about [0-9.]+ MB for an estimated [0-9.e+]+ edges, more than the memory budget of 1 MB \(--max-memory\); a --radius up to about [0-9.]+ fits$" \
-  betti "$good" --max-memory 1M
+  betti "$good" --max-memory 1M --k 12
 expect_error "--max-memory 3M: detect --radius 3 refused" "--radius 3 would need about [0-9.]+ MB .*memory budget of 3 MB \(--max-memory\); a --radius up to about 2.9 fits \(the default would be about 2.44\)" \
   detect "$good" --radius 3 --max-memory 3M --out "$in/d_memory"
 expect_detect "--max-memory 3M: detect --radius 2.9 (the radius named) runs" "len(loops) != 2 and 'loops %s' % loops" \
@@ -718,8 +736,8 @@ if [ "$rc" -eq 0 ] && grep -Eq '^holes3d [0-9]+\.[0-9]+\.[0-9]+' "$tmp/out"; the
 
 if [ -n "$data_dir" ]; then
   run betti "$data_dir/plane_holes.ply"
-  if [ "$rc" -eq 0 ] && [ "$(json_field beta0)" = 1 ] && [ "$(json_field beta1)" = 3 ]; then
-    pass "bundled example: beta0 = 1, beta1 = 3"
+  if [ "$rc" -eq 0 ] && [ "$(json_field betti_0)" = 1 ] && [ "$(json_field betti_1)" = 3 ]; then
+    pass "bundled example: betti_0 = 1, betti_1 = 3"
   else
     fail "bundled example" "rc $rc: $(tail -n 1 "$tmp/out") $(head -c 300 "$tmp/err")"
   fi

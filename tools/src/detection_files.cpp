@@ -1,7 +1,7 @@
 #include <holes3d/tools/detection_files.h>
 
-#include <holes3d/tools/ground_truth.h>
 #include <holes3d/io/input_file.h>
+#include <holes3d/tools/ground_truth.h>
 
 #include <holes3d/io/read_point_cloud.h>
 
@@ -97,15 +97,15 @@ std::vector<Point_id> read_boundary_file(const std::string& path, std::size_t po
   return ids;
 }
 
-std::vector<Detected_loop> read_loops_file(const std::string& path, std::size_t point_count,
-                                           std::vector<std::string>& warnings)
+std::vector<Scored_loop> read_loops_file(const std::string& path, std::size_t point_count,
+                                         std::vector<std::string>& warnings)
 {
-  std::vector<Detected_loop> loops;
+  std::vector<Scored_loop> loops;
   for (const auto& [line, tokens] : read_lines(path)) {
     std::string name = tokens.front();
     std::transform(name.begin(), name.end(), name.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    Detected_loop loop;
+    Scored_loop loop;
     if (!parse_loop_type(name, loop.type))
       throw Input_error(path, "line " + std::to_string(line) + ": first token '" +
                                   tokens.front().substr(0, 40) +

@@ -173,7 +173,7 @@ void check_ids(const std::vector<Point_id>& ids, std::size_t count, const std::s
 
 void check_inputs(const Point_coordinates& points, const Ground_truth& ground_truth,
                   const std::optional<std::vector<Point_id>>& boundary,
-                  const std::optional<std::vector<Detected_loop>>& loops,
+                  const std::optional<std::vector<Scored_loop>>& loops,
                   const Evaluation_options& options)
 {
   if (!boundary && !loops)
@@ -267,7 +267,7 @@ Boundary_evaluation evaluate_boundary(const Scene& scene, const std::vector<Poin
 }
 
 /// The matching, merging and closure of one loop.
-Loop_evaluation evaluate_loop(const Scene& scene, const Detected_loop& loop, double spacing,
+Loop_evaluation evaluate_loop(const Scene& scene, const Scored_loop& loop, double spacing,
                               double adjacency_distance, double match_fraction)
 {
   const std::vector<Ground_truth_hole>& holes = scene.ground_truth.holes;
@@ -361,7 +361,7 @@ Loop_evaluation evaluate_loop(const Scene& scene, const Detected_loop& loop, dou
 
 Hole_evaluation evaluate_hole(const Scene& scene, std::size_t h,
                               const std::vector<Loop_evaluation>& rows,
-                              const std::vector<Detected_loop>& loops)
+                              const std::vector<Scored_loop>& loops)
 {
   const Ground_truth_hole& hole = scene.ground_truth.holes[h];
   Hole_evaluation result;
@@ -396,11 +396,11 @@ Hole_evaluation evaluate_hole(const Scene& scene, std::size_t h,
   return result;
 }
 
-void evaluate_loops(const Scene& scene, const std::vector<Detected_loop>& loops, Evaluation& result)
+void evaluate_loops(const Scene& scene, const std::vector<Scored_loop>& loops, Evaluation& result)
 {
   const std::vector<Ground_truth_hole>& holes = scene.ground_truth.holes;
   result.has_loops = true;
-  for (const Detected_loop& loop : loops)
+  for (const Scored_loop& loop : loops)
     result.loops.push_back(evaluate_loop(scene, loop, result.spacing, result.adjacency_distance,
                                          result.match_fraction));
   for (std::size_t h = 0; h < holes.size(); ++h)
@@ -492,7 +492,7 @@ const char* to_string(Rim_role role)
 
 Evaluation evaluate_detection(const Point_coordinates& points, const Ground_truth& ground_truth,
                               const std::optional<std::vector<Point_id>>& boundary,
-                              const std::optional<std::vector<Detected_loop>>& loops,
+                              const std::optional<std::vector<Scored_loop>>& loops,
                               const Evaluation_options& options)
 {
   check_inputs(points, ground_truth, boundary, loops, options);
@@ -513,7 +513,7 @@ Evaluation evaluate_detection(const Point_coordinates& points, const Ground_trut
     detected = sorted_unique(*boundary);
   } else {
     result.boundary_from_loops = true;
-    for (const Detected_loop& loop : *loops)
+    for (const Scored_loop& loop : *loops)
       detected.insert(detected.end(), loop.vertices.begin(), loop.vertices.end());
     detected = sorted_unique(std::move(detected));
   }

@@ -1,8 +1,9 @@
 #include <holes3d/tools/reference_mesh.h>
 
-#include <holes3d/core/spacing.h>
-
 #include <holes3d/core/hole_classification.h>
+#include <holes3d/core/spacing.h>
+#include <holes3d/internal/plane_projection.h>
+#include <holes3d/internal/surface_patch.h>
 #include <holes3d/io/read_point_cloud.h>
 
 #include <CGAL/AABB_segment_primitive.h>
@@ -16,14 +17,12 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
-#include <CGAL/linear_least_squares_fitting_3.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iterator>
 #include <limits>
-#include <queue>
 
 namespace holes3d::tools {
 
@@ -94,151 +93,50 @@ double median_edge_length(const Mesh& mesh)
   return lengths[lengths.size() / 2];
 }
 
-/// A cycle projected on its least-squares plane.
-class Projected_cycle
+/// Distance from `q` to the polygon's edges.
+double distance_to_edges(const internal::Polygon_2& polygon, const internal::Point_2& q)
 {
-public:
-  Projected_cycle(const Mesh& mesh, const std::vector<Point_id>& cycle)
-  {
-    std::vector<Point_3> points;
-    for (Point_id id : cycle)
-      points.push_back(mesh.point(Vertex(id)));
-    Kernel::Plane_3 plane;
-    CGAL::linear_least_squares_fitting_3(points.begin(), points.end(), plane, origin_,
-                                         CGAL::Dimension_tag<0>());
-    first_ = plane.base1() / std::sqrt(plane.base1().squared_length());
-    second_ = plane.base2() / std::sqrt(plane.base2().squared_length());
-    for (const Point_3& p : points)
-      polygon_.push_back(project(p));
+  const std::vector<internal::Point_2>& vertices = polygon.vertices();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const internal::Kernel::Segment_2 edge(vertices[i], vertices[(i + 1) % vertices.size()]);
+    nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(edge, q)));
   }
-
-  std::array<double, 2> project(const Point_3& p) const
-  {
-    const Vector_3 offset = p - origin_;
-    return {offset * first_, offset * second_};
-  }
-
-  /// Even-odd rule.
-  bool inside(const std::array<double, 2>& q) const
-  {
-    bool in = false;
-    for (std::size_t i = 0, j = polygon_.size() - 1; i < polygon_.size(); j = i++) {
-      const auto& a = polygon_[i];
-      const auto& b = polygon_[j];
-      if ((a[1] > q[1]) != (b[1] > q[1]) &&
-          q[0] < a[0] + (q[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]))
-        in = !in;
-    }
-    return in;
-  }
-
-  /// Distance from `q` to the polygon's edges.
-  double distance_to_edges(const std::array<double, 2>& q) const
-  {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0, j = polygon_.size() - 1; i < polygon_.size(); j = i++) {
-      const auto& a = polygon_[j];
-      const auto& b = polygon_[i];
-      const double ex = b[0] - a[0], ey = b[1] - a[1];
-      const double length2 = ex * ex + ey * ey;
-      double t = length2 > 0 ? ((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / length2 : 0;
-      t = std::clamp(t, 0.0, 1.0);
-      nearest = std::min(nearest, std::hypot(q[0] - a[0] - t * ex, q[1] - a[1] - t * ey));
-    }
-    return nearest;
-  }
-
-  /// Fraction of the cells (side `cell`, centred inside the polygon) that hold a point of
-  /// `points`; 0 when no cell centre is inside. Rows are scanned against the polygon's edges.
-  double occupancy(const std::vector<std::array<double, 2>>& points, double cell) const
-  {
-    double x_min = polygon_[0][0], x_max = x_min, y_min = polygon_[0][1], y_max = y_min;
-    for (const auto& p : polygon_) {
-      x_min = std::min(x_min, p[0]);
-      x_max = std::max(x_max, p[0]);
-      y_min = std::min(y_min, p[1]);
-      y_max = std::max(y_max, p[1]);
-    }
-    const double area = (x_max - x_min) * (y_max - y_min);
-    if (!(cell > 0) || area / (cell * cell) > max_cells)
-      cell = std::sqrt(area / max_cells);
-    if (!(cell > 0))
-      return 0;
-    const auto nx = static_cast<std::size_t>((x_max - x_min) / cell) + 1;
-    const auto ny = static_cast<std::size_t>((y_max - y_min) / cell) + 1;
-    std::vector<char> occupied(nx * ny, 0);
-    for (const auto& p : points) {
-      const auto ix = static_cast<std::size_t>((p[0] - x_min) / cell);
-      const auto iy = static_cast<std::size_t>((p[1] - y_min) / cell);
-      if (p[0] >= x_min && p[1] >= y_min && ix < nx && iy < ny)
-        occupied[iy * nx + ix] = 1;
-    }
-    std::size_t inside_cells = 0, full = 0;
-    std::vector<double> crossings;
-    for (std::size_t iy = 0; iy < ny; ++iy) {
-      const double y = y_min + (static_cast<double>(iy) + 0.5) * cell;
-      crossings.clear();
-      for (std::size_t i = 0, j = polygon_.size() - 1; i < polygon_.size(); j = i++) {
-        const auto& a = polygon_[i];
-        const auto& b = polygon_[j];
-        if ((a[1] > y) != (b[1] > y))
-          crossings.push_back(a[0] + (y - a[1]) / (b[1] - a[1]) * (b[0] - a[0]));
-      }
-      std::sort(crossings.begin(), crossings.end());
-      for (std::size_t ix = 0; ix < nx; ++ix) {
-        const double x = x_min + (static_cast<double>(ix) + 0.5) * cell;
-        const auto left = std::upper_bound(crossings.begin(), crossings.end(), x);
-        if ((left - crossings.begin()) % 2 == 1) {
-          ++inside_cells;
-          full += occupied[iy * nx + ix];
-        }
-      }
-    }
-    return inside_cells == 0 ? 0 : static_cast<double>(full) / static_cast<double>(inside_cells);
-  }
-
-private:
-  Point_3 origin_;
-  Vector_3 first_, second_;
-  std::vector<std::array<double, 2>> polygon_;
-};
+  return nearest;
+}
 
 /// The mesh lies inside the cycle: the vertices reached from it through edges that stay inside
 /// its projection, and that project at least `margin` inside, cover more than half of it. The
 /// margin keeps a tube's own vertices, which project onto its end's circle, from filling it.
-bool is_outer(const Mesh& mesh, const std::vector<Point_id>& cycle, double cell, double margin)
+bool is_outer(const Mesh& mesh, const Point_coordinates& vertices,
+              const std::vector<Point_id>& cycle, double cell, double margin)
 {
-  const Projected_cycle projected(mesh, cycle);
-  std::vector<char> visited(mesh.number_of_vertices(), 0);
-  std::queue<Vertex> queue;
-  for (Point_id id : cycle) {
-    visited[id] = 1;
-    queue.push(Vertex(id));
-  }
-  std::vector<std::array<double, 2>> interior;
-  while (!queue.empty()) {
-    const Vertex v = queue.front();
-    queue.pop();
-    for (Vertex w : CGAL::vertices_around_target(mesh.halfedge(v), mesh)) {
-      if (visited[std::size_t(w)])
-        continue;
-      const std::array<double, 2> q = projected.project(mesh.point(w));
-      if (!projected.inside(q))
-        continue;
-      visited[std::size_t(w)] = 1;
-      if (projected.distance_to_edges(q) >= margin)
-        interior.push_back(q);
-      queue.push(w);
-    }
-  }
-  return projected.occupancy(interior, cell) > 0.5;
+  const internal::Plane_frame frame = internal::fit_plane(vertices, cycle);
+  std::vector<internal::Point_2> projected;
+  for (Point_id id : cycle)
+    projected.push_back(frame.project(vertices[id]));
+  const internal::Polygon_2 polygon(std::move(projected));
+  const auto neighbors_of = [&mesh](Point_id p) {
+    std::vector<Point_id> neighbors;
+    for (Vertex w : CGAL::vertices_around_target(mesh.halfedge(Vertex(p)), mesh))
+      neighbors.push_back(static_cast<Point_id>(std::size_t(w)));
+    return neighbors;
+  };
+  internal::Point_marks marks(vertices.size());
+  const internal::Projected_points patch =
+      internal::grow_patch(vertices, cycle, frame, polygon, neighbors_of, marks);
+  std::vector<internal::Point_2> interior;
+  for (std::size_t i = cycle.size(); i < patch.positions.size(); ++i)
+    if (distance_to_edges(polygon, patch.positions[i]) >= margin)
+      interior.push_back(patch.positions[i]);
+  return internal::occupancy(polygon, interior, cell, max_cells) > 0.5;
 }
 
 Loop_type border_type(const Mesh& mesh, const Point_coordinates& vertices,
                       const Normal_vectors& normals, const std::vector<Point_id>& cycle,
                       double edge_length)
 {
-  if (is_outer(mesh, cycle, 2 * edge_length, edge_length / 2))
+  if (is_outer(mesh, vertices, cycle, 2 * edge_length, edge_length / 2))
     return Loop_type::outer;
   return classify_hole(vertices, normals, cycle).type;
 }

@@ -38,10 +38,10 @@ struct Boundary_criteria_options
   Criterion_weights weights;
   Shape_kernel_width shape_kernel_width = Shape_kernel_width::plain_norm;
   /// sigma = gaussian_width_factor x r_p for the neighbour weights exp(-d^2 / sigma^2) of the
-  /// half-disc and shape criteria. The thesis' 1/3 weights little more than the nearest one or
-  /// two neighbours, so on irregular sampling mu_p and the covariance follow the nearest
-  /// neighbour (see doc/ for measurements); larger values average more of N_p.
-  double gaussian_width_factor = 1.0 / 3;
+  /// half-disc and shape criteria. 1, not ALGORITHMS.md's 1/3: the thesis' 1/3 weighs little
+  /// more than the nearest one or two neighbours, so on irregular sampling mu_p and the
+  /// covariance follow the nearest neighbour (doc/benchmarks.md measures both).
+  double gaussian_width_factor = 1;
 };
 
 /// Whether the criteria could be measured at a point.
@@ -97,20 +97,22 @@ std::vector<Boundary_criteria> compute_boundary_criteria(
     const Point_coordinates& points, const Neighborhood_graph& graph, const Normal_vectors& normals,
     const Boundary_criteria_options& options = {}, Execution execution = Execution::sequential);
 
-struct Boundary_classification
+/// The points the boundary probabilities single out (the thesis' point classification): the
+/// vertices of the boundary graph. The detection reports a subset of them as boundary points.
+struct Boundary_candidates
 {
-  /// Per point id: 1 for a boundary point, 0 otherwise.
-  std::vector<std::uint8_t> is_boundary;
-  /// The boundary point ids, ascending.
-  std::vector<Point_id> boundary_points;
+  /// Per point id: 1 for a candidate, 0 otherwise.
+  std::vector<std::uint8_t> is_candidate;
+  /// The candidate ids, ascending.
+  std::vector<Point_id> ids;
 };
 
-/// p is a boundary point iff Pi(p) > threshold and Pi of both its max-angle vertices > threshold.
+/// p is a candidate iff Pi(p) > threshold and Pi of both its max-angle vertices > threshold.
 /// The thesis uses thresholds in [0.2, 0.35]; ALGORITHMS.md section 0 sets 0.3.
 /// \throws std::invalid_argument if threshold is not in [0, 1] or a max-angle vertex is not a
 ///         point id of `criteria`.
-Boundary_classification classify_boundary_points(const std::vector<Boundary_criteria>& criteria,
-                                                 double threshold = 0.3);
+Boundary_candidates select_boundary_candidates(const std::vector<Boundary_criteria>& criteria,
+                                               double threshold = 0.3);
 
 } // namespace holes3d
 

@@ -76,11 +76,11 @@ private:
 /// (u, v)): an edge joining two components is kept; one inside a component only when the
 /// shortest path between its ends in the edges kept before has at least minimum_loop_edges()
 /// edges, so every cycle of the result has more.
-/// \throws std::invalid_argument if the sizes of points, criteria and classification differ,
+/// \throws std::invalid_argument if the sizes of points, criteria and candidates differ,
 ///         epsilon is not finite and > 0, or an option is not finite and > 0.
 Boundary_graph build_boundary_graph(const Point_coordinates& points,
                                     const std::vector<Boundary_criteria>& criteria,
-                                    const Boundary_classification& classification, double epsilon,
+                                    const Boundary_candidates& candidates, double epsilon,
                                     const Boundary_graph_options& options = {});
 
 } // namespace holes3d

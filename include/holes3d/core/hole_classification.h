@@ -31,7 +31,7 @@ enum class Surface_rule {
 
 const char* to_string(Surface_rule rule);
 
-struct Classification_options
+struct Hole_classification_options
 {
   Surface_rule surface_rule = Surface_rule::not_physical;
   /// A loop point is orthogonal iff |n_h . n_i| < cos(90 - angle), parallel iff
@@ -73,7 +73,7 @@ Dot_chain longest_cyclic_chain(const std::vector<bool>& flags);
 /// \throws std::invalid_argument if a dot is not in [0, 1] or an option is out of range
 ///         (angle in (0, 45], fraction in (0, 1]).
 Hole_classification classify_dot_array(const std::vector<double>& dots,
-                                       const Classification_options& options = {});
+                                       const Hole_classification_options& options = {});
 
 /// The dot array of `loop` (point ids in loop order, at least 3) against the normal of the
 /// hole's plane, with `normals` (one per point, any non-zero length), classified. The hole's
@@ -83,7 +83,7 @@ Hole_classification classify_dot_array(const std::vector<double>& dots,
 ///         id, sizes differ or a normal is zero or not finite.
 Hole_classification classify_hole(const Point_coordinates& points, const Normal_vectors& normals,
                                   const std::vector<Point_id>& loop,
-                                  const Classification_options& options = {},
+                                  const Hole_classification_options& options = {},
                                   const std::vector<Point_id>* plane_loop = nullptr);
 
 } // namespace holes3d

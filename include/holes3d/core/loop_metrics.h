@@ -5,6 +5,7 @@
 
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/types.h>
+#include <holes3d/internal/surface_patch.h>
 
 #include <array>
 #include <cstddef>
@@ -66,6 +67,12 @@ Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_gr
                           const std::vector<double>& probabilities,
                           const std::vector<Point_id>& loop, double spacing,
                           double closure_distance);
+
+/// The same with `marks` (one per point, clear) reused across calls instead of allocated.
+Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_graph& graph,
+                          const std::vector<double>& probabilities,
+                          const std::vector<Point_id>& loop, double spacing,
+                          double closure_distance, internal::Point_marks& marks);
 
 } // namespace holes3d
 

@@ -48,9 +48,11 @@ struct Neighborhood_scale
 };
 
 /// Options of the neighbourhood search. A radius of 0 means "epsilon_factor x average spacing".
+/// k = 24, not ALGORITHMS.md's 12: on random sampling the boundary criteria are too noisy with
+/// 12 neighbours (doc/design.md); every entry point shares this default.
 struct Neighborhood_options
 {
-  std::size_t k = 12;
+  std::size_t k = 24;
   double epsilon = 0;
   double epsilon_factor = 2.5;
 };
@@ -68,7 +70,7 @@ struct Neighborhood
 /// \throws std::invalid_argument if k == 0, epsilon < 0 or not finite, epsilon_factor <= 0,
 ///         or fewer than 2 points.
 Neighborhood build_neighborhood(const Point_coordinates& points,
-                                const Neighborhood_options& options,
+                                const Neighborhood_options& options = {},
                                 Execution execution = Execution::sequential);
 
 } // namespace holes3d

@@ -14,7 +14,10 @@ template <class Index = std::size_t>
 class Disjoint_sets
 {
 public:
-  explicit Disjoint_sets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), Index(0)); }
+  explicit Disjoint_sets(std::size_t n) : parent_(n)
+  {
+    std::iota(parent_.begin(), parent_.end(), Index(0));
+  }
   Index find(Index x)
   {
     while (parent_[x] != x)

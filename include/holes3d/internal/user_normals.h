@@ -5,6 +5,7 @@
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/normals.h>
 #include <holes3d/core/types.h>
+#include <holes3d/internal/named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>

@@ -4,8 +4,8 @@
 #ifndef HOLES3D_TOOLS_DETECTION_FILES_H
 #define HOLES3D_TOOLS_DETECTION_FILES_H
 
-#include <holes3d/tools/evaluation.h>
 #include <holes3d/core/types.h>
+#include <holes3d/tools/evaluation.h>
 
 #include <cstddef>
 #include <string>
@@ -23,8 +23,8 @@ std::vector<Point_id> read_boundary_file(const std::string& path, std::size_t po
 /// index is dropped.
 /// \throws holes3d::Input_error for an unknown type, a bad index (as read_boundary_file) or a
 ///         loop without indices.
-std::vector<Detected_loop> read_loops_file(const std::string& path, std::size_t point_count,
-                                           std::vector<std::string>& warnings);
+std::vector<Scored_loop> read_loops_file(const std::string& path, std::size_t point_count,
+                                         std::vector<std::string>& warnings);
 
 } // namespace holes3d::tools
 

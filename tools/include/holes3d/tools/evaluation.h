@@ -69,7 +69,7 @@ struct Ground_truth
   std::vector<Ground_truth_hole> holes;
 };
 
-struct Detected_loop
+struct Scored_loop
 {
   Loop_type type = Loop_type::unknown;
   /// Point ids in loop order, the first not repeated at the end.
@@ -198,7 +198,6 @@ struct Evaluation
   std::optional<double> combined;
 };
 
-
 /// Scores `boundary` (point ids, any order, duplicates ignored) and `loops` against
 /// `ground_truth`. Without `boundary` the union of the loops is the boundary set; without
 /// `loops` the hole, classification and closure scores are left out.
@@ -206,7 +205,7 @@ struct Evaluation
 ///         is out of range, a loop is empty, a winding axis is zero or an option is out of range.
 Evaluation evaluate_detection(const Point_coordinates& points, const Ground_truth& ground_truth,
                               const std::optional<std::vector<Point_id>>& boundary,
-                              const std::optional<std::vector<Detected_loop>>& loops,
+                              const std::optional<std::vector<Scored_loop>>& loops,
                               const Evaluation_options& options = {});
 
 } // namespace holes3d::tools

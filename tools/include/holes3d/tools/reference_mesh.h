@@ -4,8 +4,8 @@
 #ifndef HOLES3D_TOOLS_REFERENCE_MESH_H
 #define HOLES3D_TOOLS_REFERENCE_MESH_H
 
-#include <holes3d/tools/evaluation.h>
 #include <holes3d/core/types.h>
+#include <holes3d/tools/evaluation.h>
 
 #include <cstddef>
 #include <string>

@@ -5,9 +5,9 @@
 #ifndef HOLES3D_TOOLS_SYNTHETIC_SCENES_H
 #define HOLES3D_TOOLS_SYNTHETIC_SCENES_H
 
-#include <holes3d/tools/evaluation.h>
 #include <holes3d/core/hole_classification.h>
 #include <holes3d/core/types.h>
+#include <holes3d/tools/evaluation.h>
 
 #include <array>
 #include <cstddef>

@@ -1,6 +1,6 @@
 // The detection pipeline (ALGORITHMS.md sections 0-6) on a plane with holes: every hole and the
 // outer border as closed loops on their rims, by each method; its bookkeeping; determinism.
-#include <holes3d/core/hole_detection.h>
+#include <holes3d/core/detection.h>
 
 #include "support/clouds.h"
 #include "support/loop_geometry.h"
@@ -72,31 +72,31 @@ std::vector<std::size_t> match(const Detection& detection, bool with_outer)
   std::vector<std::size_t> matched;
   for (const test::Disc& hole : true_holes()) {
     std::vector<std::size_t> on;
-    for (std::size_t h = 0; h < detection.holes.size(); ++h)
-      if (on_rim(detection.holes[h].boundary().vertices, hole))
+    for (std::size_t h = 0; h < detection.loops.size(); ++h)
+      if (on_rim(detection.loops[h].boundary().vertices, hole))
         on.push_back(h);
     CAPTURE(hole.x, hole.y, hole.radius);
     REQUIRE(on.size() == 1);
-    CHECK(detection.holes[on[0]].type == Loop_type::surface);
+    CHECK(detection.loops[on[0]].type == Loop_type::surface);
     matched.push_back(on[0]);
   }
   if (with_outer) {
     std::vector<std::size_t> outer;
-    for (std::size_t h = 0; h < detection.holes.size(); ++h)
-      if (detection.holes[h].type == Loop_type::outer)
+    for (std::size_t h = 0; h < detection.loops.size(); ++h)
+      if (detection.loops[h].type == Loop_type::outer)
         outer.push_back(h);
     REQUIRE(outer.size() == 1);
-    CHECK(on_border(detection.holes[outer[0]].boundary().vertices));
+    CHECK(on_border(detection.loops[outer[0]].boundary().vertices));
     matched.push_back(outer[0]);
   }
   CHECK(std::set<std::size_t>(matched.begin(), matched.end()).size() == matched.size());
-  CHECK(detection.holes.size() == matched.size()); // no false loops
+  CHECK(detection.loops.size() == matched.size()); // no false loops
   return matched;
 }
 
-const Hole_boundary* get(const Detected_hole& hole, Boundary_kind kind)
+const Loop_boundary* get(const Detected_loop& hole, Boundary_kind kind)
 {
-  const std::optional<Hole_boundary>& b = kind == Boundary_kind::minimal       ? hole.minimal
+  const std::optional<Loop_boundary>& b = kind == Boundary_kind::minimal       ? hole.minimal
                                           : kind == Boundary_kind::constricted ? hole.constricted
                                                                                : hole.search;
   return b ? &*b : nullptr;
@@ -127,7 +127,7 @@ bool same_metrics(const Loop_metrics& a, const Loop_metrics& b)
          a.plane_point == b.plane_point && a.plane_normal == b.plane_normal;
 }
 
-bool same_boundary(const std::optional<Hole_boundary>& a, const std::optional<Hole_boundary>& b)
+bool same_boundary(const std::optional<Loop_boundary>& a, const std::optional<Loop_boundary>& b)
 {
   return a.has_value() == b.has_value() &&
          (!a || (a->vertices == b->vertices && same_metrics(a->metrics, b->metrics)));
@@ -140,16 +140,16 @@ void check_bookkeeping(const Detection& detection, const Point_coordinates& poin
   // holes excepted) and of its hole's search loop, and the boundary points within 2 spacings
   // of such a vertex.
   std::set<Point_id> on_loops;
-  for (const Detected_hole& hole : detection.holes) {
+  for (const Detected_loop& hole : detection.loops) {
     if (!hole.rimless)
       on_loops.insert(hole.boundary().vertices.begin(), hole.boundary().vertices.end());
     if (hole.search)
       on_loops.insert(hole.search->vertices.begin(), hole.search->vertices.end());
   }
-  const double reach = 2 * detection.scale.average_spacing;
+  const double reach = 2 * detection.diagnostics.scale.average_spacing;
   std::vector<Point_id> expected;
   for (Point_id q = 0; q < n; ++q)
-    if (on_loops.count(q) || (detection.classification.is_boundary[q] &&
+    if (on_loops.count(q) || (detection.per_point.candidates.is_candidate[q] &&
                               std::any_of(on_loops.begin(), on_loops.end(), [&](Point_id p) {
                                 const auto &a = points[p], &b = points[q];
                                 return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
@@ -157,25 +157,25 @@ void check_bookkeeping(const Detection& detection, const Point_coordinates& poin
                                                  (a[2] - b[2]) * (a[2] - b[2])) <= reach;
                               })))
       expected.push_back(q);
-  CHECK(detection.boundary_points == expected);
+  CHECK(detection.per_point.boundary_points == expected);
   // loop_of_point: the first hole whose reported loop holds the point, else -1.
-  REQUIRE(detection.loop_of_point.size() == n);
+  REQUIRE(detection.per_point.loop_of_point.size() == n);
   for (Point_id p = 0; p < n; ++p) {
     std::int32_t first = -1;
-    for (std::size_t h = 0; h < detection.holes.size() && first < 0; ++h) {
-      const auto& v = detection.holes[h].boundary().vertices;
+    for (std::size_t h = 0; h < detection.loops.size() && first < 0; ++h) {
+      const auto& v = detection.loops[h].boundary().vertices;
       if (std::find(v.begin(), v.end(), p) != v.end())
         first = static_cast<std::int32_t>(h);
     }
-    CHECK(detection.loop_of_point[p] == first);
+    CHECK(detection.per_point.loop_of_point[p] == first);
   }
   // Deterministic order: by smallest vertex of the chosen loop.
-  for (std::size_t h = 0; h + 1 < detection.holes.size(); ++h) {
-    const auto& a = detection.holes[h].boundary().vertices;
-    const auto& b = detection.holes[h + 1].boundary().vertices;
+  for (std::size_t h = 0; h + 1 < detection.loops.size(); ++h) {
+    const auto& a = detection.loops[h].boundary().vertices;
+    const auto& b = detection.loops[h + 1].boundary().vertices;
     CHECK(*std::min_element(a.begin(), a.end()) < *std::min_element(b.begin(), b.end()));
   }
-  for (const Detected_hole& hole : detection.holes) {
+  for (const Detected_loop& hole : detection.loops) {
     CHECK(hole.chosen != Boundary_kind::tightest);
     REQUIRE(get(hole, hole.chosen) != nullptr);
     CHECK(&hole.boundary() == get(hole, hole.chosen));
@@ -183,9 +183,9 @@ void check_bookkeeping(const Detection& detection, const Point_coordinates& poin
     CHECK(hole.boundary().metrics.vertex_count == hole.boundary().vertices.size());
     CHECK(hole.minimal.has_value() == hole.constricted.has_value());
   }
-  CHECK(detection.criteria.size() == n);
-  CHECK(detection.normals.size() == n);
-  CHECK(detection.classification.is_boundary.size() == n);
+  CHECK(detection.per_point.criteria.size() == n);
+  CHECK(detection.per_point.normals.size() == n);
+  CHECK(detection.per_point.candidates.is_candidate.size() == n);
 }
 
 } // namespace
@@ -198,36 +198,36 @@ TEST_CASE("detect_holes_in_coordinates: combined and feature find every hole and
     const Detection detection = detect(method);
     const std::vector<std::size_t> matched = match(detection, true);
     check_bookkeeping(detection);
-    for (const Detected_hole& hole : detection.holes) {
+    for (const Detected_loop& hole : detection.loops) {
       CHECK_FALSE(hole.rimless);
       REQUIRE(hole.search.has_value());
       CHECK(hole.search->metrics.closed);
     }
-    const Detected_hole& outer = detection.holes[matched.back()];
+    const Detected_loop& outer = detection.loops[matched.back()];
     CHECK(outer.boundary().metrics.interior_occupancy > 0.5);
     CHECK(outer.boundary().metrics.data_side > 0.5);
     for (std::size_t i = 0; i < true_holes().size(); ++i) {
-      const Loop_metrics& metrics = detection.holes[matched[i]].boundary().metrics;
+      const Loop_metrics& metrics = detection.loops[matched[i]].boundary().metrics;
       CHECK(metrics.interior_occupancy < 0.5);
       CHECK(metrics.data_side < -0.5);
     }
     if (method == Detection_method::combined) {
-      REQUIRE(detection.beta_0);
-      REQUIRE(detection.beta_1);
-      CHECK(*detection.beta_0 == 1);
-      CHECK(*detection.beta_1 == true_holes().size());
+      REQUIRE(detection.diagnostics.betti_0);
+      REQUIRE(detection.diagnostics.betti_1);
+      CHECK(*detection.diagnostics.betti_0 == 1);
+      CHECK(*detection.diagnostics.betti_1 == true_holes().size());
       // The topology sees each hole: each has its minimal and constricted boundaries.
       for (std::size_t i = 0; i < true_holes().size(); ++i) {
-        const Detected_hole& hole = detection.holes[matched[i]];
+        const Detected_loop& hole = detection.loops[matched[i]];
         REQUIRE(hole.minimal.has_value());
         CHECK(on_rim(hole.minimal->vertices, true_holes()[i]));
         CHECK(on_rim(hole.search->vertices, true_holes()[i]));
       }
       CHECK_FALSE(outer.minimal.has_value());
     } else {
-      CHECK_FALSE(detection.beta_0);
-      CHECK_FALSE(detection.beta_1);
-      for (const Detected_hole& hole : detection.holes) {
+      CHECK_FALSE(detection.diagnostics.betti_0);
+      CHECK_FALSE(detection.diagnostics.betti_1);
+      for (const Detected_loop& hole : detection.loops) {
         CHECK(hole.chosen == Boundary_kind::search);
         CHECK_FALSE(hole.minimal.has_value());
       }
@@ -241,8 +241,8 @@ TEST_CASE("detect_holes_in_coordinates: the topological method finds the holes, 
   const Detection detection = detect(Detection_method::topological);
   match(detection, false);
   check_bookkeeping(detection);
-  CHECK(detection.searches == 0);
-  for (const Detected_hole& hole : detection.holes) {
+  CHECK(detection.diagnostics.searches == 0);
+  for (const Detected_loop& hole : detection.loops) {
     CHECK(hole.type == Loop_type::surface);
     CHECK(hole.minimal.has_value());
     CHECK(hole.constricted.has_value());
@@ -255,15 +255,15 @@ TEST_CASE("detect_holes_in_coordinates: seeded extraction searches less than uns
 {
   const Detection combined = detect(Detection_method::combined);
   const Detection feature = detect(Detection_method::feature);
-  CHECK(combined.searches > 0);
-  CHECK(combined.searches < feature.searches);
+  CHECK(combined.diagnostics.searches > 0);
+  CHECK(combined.diagnostics.searches < feature.diagnostics.searches);
   // The same boundary graph, and the same loops from both.
-  CHECK(combined.boundary_graph_edges == feature.boundary_graph_edges);
-  REQUIRE(combined.holes.size() == feature.holes.size());
+  CHECK(combined.diagnostics.boundary_graph_edges == feature.diagnostics.boundary_graph_edges);
+  REQUIRE(combined.loops.size() == feature.loops.size());
   std::set<std::set<Point_id>> from_combined, from_feature;
-  for (const Detected_hole& hole : combined.holes)
+  for (const Detected_loop& hole : combined.loops)
     from_combined.insert({hole.search->vertices.begin(), hole.search->vertices.end()});
-  for (const Detected_hole& hole : feature.holes)
+  for (const Detected_loop& hole : feature.loops)
     from_feature.insert({hole.search->vertices.begin(), hole.search->vertices.end()});
   CHECK(from_combined == from_feature);
 }
@@ -273,16 +273,16 @@ TEST_CASE("detect_holes_in_coordinates: which boundary is reported", "[loops]")
   const Detection tightest = detect(Detection_method::combined);
   const std::vector<std::size_t> matched = match(tightest, true);
   // The default: the shortest closed boundary whose vertices are (90 %) boundary points.
-  for (const Detected_hole& hole : tightest.holes) {
+  for (const Detected_loop& hole : tightest.loops) {
     const double length = hole.boundary().metrics.length;
     for (Boundary_kind kind :
          {Boundary_kind::minimal, Boundary_kind::search, Boundary_kind::constricted}) {
-      const Hole_boundary* b = get(hole, kind);
+      const Loop_boundary* b = get(hole, kind);
       if (!b || !b->metrics.closed)
         continue;
       std::size_t on = 0;
       for (Point_id p : b->vertices)
-        on += tightest.classification.is_boundary[p];
+        on += tightest.per_point.candidates.is_candidate[p];
       if (10 * on >= 9 * b->vertices.size())
         CHECK(length <= b->metrics.length);
     }
@@ -293,10 +293,10 @@ TEST_CASE("detect_holes_in_coordinates: which boundary is reported", "[loops]")
     const Detection chosen = detect(Detection_method::combined, kind);
     match(chosen, true);
     check_bookkeeping(chosen);
-    REQUIRE(chosen.holes.size() == tightest.holes.size());
+    REQUIRE(chosen.loops.size() == tightest.loops.size());
     std::size_t with_kind = 0;
-    for (const Detected_hole& hole : chosen.holes) {
-      const Hole_boundary* b = get(hole, kind);
+    for (const Detected_loop& hole : chosen.loops) {
+      const Loop_boundary* b = get(hole, kind);
       if (b) {
         ++with_kind;
         CHECK(hole.chosen == kind);
@@ -307,7 +307,7 @@ TEST_CASE("detect_holes_in_coordinates: which boundary is reported", "[loops]")
     }
     // Every hole has a search loop; all but the outer border have the topological ones.
     CHECK(with_kind ==
-          (kind == Boundary_kind::search ? tightest.holes.size() : tightest.holes.size() - 1));
+          (kind == Boundary_kind::search ? tightest.loops.size() : tightest.loops.size() - 1));
   }
 }
 
@@ -319,23 +319,24 @@ TEST_CASE("detect_holes_in_coordinates: sequential and parallel give identical r
     CAPTURE(to_string(method));
     const Detection a = detect(method, Boundary_kind::tightest, Execution::sequential);
     const Detection b = detect(method, Boundary_kind::tightest, Execution::parallel);
-    CHECK(a.boundary_points == b.boundary_points);
-    CHECK(a.loop_of_point == b.loop_of_point);
-    CHECK(a.searches == b.searches);
-    CHECK(a.boundary_graph_edges == b.boundary_graph_edges);
-    CHECK(a.graph_edges == b.graph_edges);
-    CHECK(a.beta_0 == b.beta_0);
-    CHECK(a.beta_1 == b.beta_1);
-    CHECK(std::memcmp(&a.sampling_irregularity, &b.sampling_irregularity, sizeof(double)) == 0);
-    CHECK(a.normals == b.normals);
-    CHECK(a.classification.boundary_points == b.classification.boundary_points);
-    REQUIRE(a.holes.size() == b.holes.size());
-    for (std::size_t h = 0; h < a.holes.size(); ++h) {
-      CHECK(a.holes[h].type == b.holes[h].type);
-      CHECK(a.holes[h].chosen == b.holes[h].chosen);
-      CHECK(same_boundary(a.holes[h].minimal, b.holes[h].minimal));
-      CHECK(same_boundary(a.holes[h].constricted, b.holes[h].constricted));
-      CHECK(same_boundary(a.holes[h].search, b.holes[h].search));
+    CHECK(a.per_point.boundary_points == b.per_point.boundary_points);
+    CHECK(a.per_point.loop_of_point == b.per_point.loop_of_point);
+    CHECK(a.diagnostics.searches == b.diagnostics.searches);
+    CHECK(a.diagnostics.boundary_graph_edges == b.diagnostics.boundary_graph_edges);
+    CHECK(a.diagnostics.graph_edges == b.diagnostics.graph_edges);
+    CHECK(a.diagnostics.betti_0 == b.diagnostics.betti_0);
+    CHECK(a.diagnostics.betti_1 == b.diagnostics.betti_1);
+    CHECK(std::memcmp(&a.diagnostics.sampling_irregularity, &b.diagnostics.sampling_irregularity,
+                      sizeof(double)) == 0);
+    CHECK(a.per_point.normals == b.per_point.normals);
+    CHECK(a.per_point.candidates.ids == b.per_point.candidates.ids);
+    REQUIRE(a.loops.size() == b.loops.size());
+    for (std::size_t h = 0; h < a.loops.size(); ++h) {
+      CHECK(a.loops[h].type == b.loops[h].type);
+      CHECK(a.loops[h].chosen == b.loops[h].chosen);
+      CHECK(same_boundary(a.loops[h].minimal, b.loops[h].minimal));
+      CHECK(same_boundary(a.loops[h].constricted, b.loops[h].constricted));
+      CHECK(same_boundary(a.loops[h].search, b.loops[h].search));
     }
   }
 }
@@ -343,21 +344,44 @@ TEST_CASE("detect_holes_in_coordinates: sequential and parallel give identical r
 TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options", "[loops]")
 {
   const Point_coordinates& points = cloud();
-  Detection_options options;
   std::vector<std::string> announced;
-  options.progress = [&announced](const std::string& stage) { announced.push_back(stage); };
+  std::vector<double> fractions;
+  const Progress_callback progress = [&](const std::string& stage, double fraction) {
+    announced.push_back(stage);
+    fractions.push_back(fraction);
+    return true;
+  };
   const Normal_vectors up(points.size(), {0, 0, 1});
-  const Detection detection = detect_holes_in_coordinates(points, options, &up);
-  CHECK(detection.normals == up);
+  const Detection detection =
+      detect_holes_in_coordinates(points, {}, &up, Execution::sequential, progress);
+  CHECK(detection.per_point.normals == up);
+  CHECK(detection.user_normals);
+  CHECK_FALSE(detection.interrupted);
   match(detection, true);
-  REQUIRE(!detection.seconds.empty());
+  REQUIRE(!detection.diagnostics.seconds.empty());
   std::vector<std::string> timed;
-  for (const auto& [stage, seconds] : detection.seconds) {
+  for (const auto& [stage, seconds] : detection.diagnostics.seconds) {
     timed.push_back(stage);
     CHECK(seconds >= 0);
   }
   CHECK(announced == timed);
   CHECK(timed.front() == "neighborhood");
+  // The fraction done grows from 0 and stays below 1.
+  CHECK(fractions.front() == 0);
+  CHECK(std::is_sorted(fractions.begin(), fractions.end()));
+  CHECK(fractions.back() < 1);
+
+  // Cancelled at each stage in turn: nothing but the options and the stages run so far.
+  for (std::size_t stop = 0; stop < announced.size(); ++stop) {
+    std::size_t calls = 0;
+    const Detection cancelled =
+        detect_holes_in_coordinates(points, {}, &up, Execution::sequential,
+                                    [&](const std::string&, double) { return calls++ < stop; });
+    CHECK(cancelled.interrupted);
+    CHECK(cancelled.loops.empty());
+    CHECK(cancelled.per_point.criteria.empty());
+    CHECK(cancelled.diagnostics.seconds.size() == stop);
+  }
 
   for (double bad : {-0.1, 1.1, std::nan("")}) {
     Detection_options threshold;
@@ -383,10 +407,10 @@ TEST_CASE("detect_holes_in_coordinates: the one hole of a closed scan, which top
   const double spacing_on_sphere = std::sqrt(4 * test::pi / 2000);
   Detection_options options;
   const Detection combined = detect_holes_in_coordinates(points, options);
-  REQUIRE(combined.beta_1);
-  CHECK(*combined.beta_1 == 0);
-  REQUIRE(combined.holes.size() == 1);
-  const Detected_hole& hole = combined.holes[0];
+  REQUIRE(combined.diagnostics.betti_1);
+  CHECK(*combined.diagnostics.betti_1 == 0);
+  REQUIRE(combined.loops.size() == 1);
+  const Detected_loop& hole = combined.loops[0];
   CHECK(hole.type == Loop_type::surface);
   CHECK_FALSE(hole.minimal.has_value());
   REQUIRE(hole.search.has_value());
@@ -397,7 +421,7 @@ TEST_CASE("detect_holes_in_coordinates: the one hole of a closed scan, which top
     CHECK(std::abs(polar - cap) <= 2 * spacing_on_sphere);
   }
   options.method = Detection_method::topological;
-  CHECK(detect_holes_in_coordinates(points, options).holes.empty());
+  CHECK(detect_holes_in_coordinates(points, options).loops.empty());
 }
 
 TEST_CASE("detect_holes_in_coordinates: the opening of a fully sampled torus is a rimless hole",
@@ -416,13 +440,13 @@ TEST_CASE("detect_holes_in_coordinates: the opening of a fully sampled torus is 
   Detection_options options;
   const Detection combined = detect_holes_in_coordinates(points, options);
   check_bookkeeping(combined, points);
-  CHECK(combined.boundary_graph_edges == 0); // no boundary points, no rim
+  CHECK(combined.diagnostics.boundary_graph_edges == 0); // no boundary points, no rim
   // Two classes: around the opening, and around the tube, whose loop's projected interior is
   // full of the tube's own points (section 6): a handle loop, not a hole.
-  REQUIRE(combined.beta_1);
-  CHECK(*combined.beta_1 == 2);
-  REQUIRE(combined.holes.size() == 1);
-  const Detected_hole& hole = combined.holes[0];
+  REQUIRE(combined.diagnostics.betti_1);
+  CHECK(*combined.diagnostics.betti_1 == 2);
+  REQUIRE(combined.loops.size() == 1);
+  const Detected_loop& hole = combined.loops[0];
   CHECK(hole.rimless);
   CHECK(hole.type == Loop_type::physical);
   CHECK_FALSE(hole.search.has_value());
@@ -430,12 +454,12 @@ TEST_CASE("detect_holes_in_coordinates: the opening of a fully sampled torus is 
   CHECK(hole.boundary().metrics.closed);
   CHECK(around_axis(hole.boundary().vertices) == 1);
   // Its loop runs over the surface: no boundary points, but the points know their loop.
-  CHECK(combined.boundary_points.empty());
+  CHECK(combined.per_point.boundary_points.empty());
   for (Point_id p : hole.boundary().vertices)
-    CHECK(combined.loop_of_point[p] == 0);
+    CHECK(combined.per_point.loop_of_point[p] == 0);
 
   options.method = Detection_method::feature;
-  CHECK(detect_holes_in_coordinates(points, options).holes.empty());
+  CHECK(detect_holes_in_coordinates(points, options).loops.empty());
 }
 
 TEST_CASE("detect_holes_in_coordinates: combined keeps the small holes the topology sees",
@@ -449,8 +473,8 @@ TEST_CASE("detect_holes_in_coordinates: combined keeps the small holes the topol
     CAPTURE(seed);
     const Point_coordinates points = test::plane_with_holes(side, spacing, holes, seed);
     const auto around = [&](const Detection& detection, const test::Disc& hole) {
-      return std::any_of(detection.holes.begin(), detection.holes.end(),
-                         [&](const Detected_hole& found) {
+      return std::any_of(detection.loops.begin(), detection.loops.end(),
+                         [&](const Detected_loop& found) {
                            return found.type != Loop_type::outer && !found.rimless &&
                                   std::abs(test::winding_number(points, found.boundary().vertices,
                                                                 hole.x, hole.y)) == 1;

@@ -1,0 +1,92 @@
+// Every knob of the detection, with the defaults every entry point shares (the library's
+// stages, detect_holes, the command line and the Python module).
+#ifndef HOLES3D_CORE_DETECTION_OPTIONS_H
+#define HOLES3D_CORE_DETECTION_OPTIONS_H
+
+#include <holes3d/core/boundary_criteria.h>
+#include <holes3d/core/boundary_graph.h>
+#include <holes3d/core/hole_classification.h>
+#include <holes3d/core/neighborhood_graph.h>
+#include <holes3d/core/persistence.h>
+
+namespace holes3d {
+
+/// Which evidence makes the loops.
+enum class Detection_method {
+  /// Boundary-graph loops seeded by the minimal 1-cycles, plus unseeded loops where the
+  /// topology sees no class (outer borders, the one hole of a closed scan).
+  combined,
+  /// Boundary-graph loops from every vertex, no topology.
+  feature,
+  /// Minimal 1-cycles (and their constriction) only.
+  topological
+};
+
+/// The three boundaries of a hole (thesis chapter 3), and the default choice among them.
+enum class Boundary_kind {
+  /// The tightest closed loop on the rim among those the hole has.
+  tightest,
+  minimal,
+  search,
+  constricted
+};
+
+/// Whose least-squares plane is a hole's plane in the classification (section 7).
+enum class Hole_plane {
+  /// The reported boundary's own (ALGORITHMS.md, the thesis).
+  boundary,
+  /// The hole's opening: its constricted (else minimal) 1-cycle when that is closed and winds
+  /// around the reported boundary's axis, else the boundary's own. Where a scan sees into a
+  /// through-hole, the boundary follows the data down the wall on the far side and its own
+  /// plane tilts towards the wall; the tightest loop around the hole runs round its mouth.
+  opening
+};
+
+const char* to_string(Detection_method method);
+const char* to_string(Boundary_kind kind);
+const char* to_string(Hole_plane plane);
+
+/// The options of the whole detection. Defaults differ from ALGORITHMS.md sections 0 and 4
+/// where the data say so (doc/design.md, figures in doc/benchmarks.md): k = 24 and Gaussian
+/// width r_p (see Neighborhood_options and Boundary_criteria_options).
+struct Detection_options
+{
+  /// k and the radius epsilon (0: epsilon_factor x the average spacing).
+  Neighborhood_options neighborhood;
+  /// The boundary probability's weights and kernels.
+  Boundary_criteria_options criteria;
+  /// tau: a point whose Pi and whose max-angle vertices' Pi exceed it is a boundary candidate.
+  double threshold = 0.3;
+  Boundary_graph_options graph;
+  Detection_method method = Detection_method::combined;
+  /// Which boundary of each loop loops.txt and Detected_loop::boundary() give.
+  Boundary_kind boundary = Boundary_kind::tightest;
+  Reduction reduction = Reduction::optimised;
+  /// Surface or physical from the dot array of each hole's reported boundary (section 7).
+  Hole_classification_options hole_classification;
+  Hole_plane hole_plane = Hole_plane::opening;
+  /// A loop is an outer border when its interior occupancy exceeds this (or the data lie
+  /// inside it).
+  double outer_occupancy = 0.5;
+  /// Any other loop is a hole when its empty radius is at least this factor x the sampling
+  /// irregularity x the local spacing (the mean r_p of its vertices); below, it surrounds no
+  /// gap wider than the sampling's own, or it is a sliver. Random sampling (irregularity about
+  /// 0.5) leaves empty circles of about one r_p, a mesh's vertices (about 0.15) much smaller.
+  double min_hole_radius_factor = 2.5;
+  /// `combined`: a minimal 1-cycle no boundary loop is near is a hole without a rim (a fully
+  /// sampled handle) when its empty radius is at least this many local spacings; narrower ones
+  /// are gaps of the sampling that the features do not confirm.
+  double rimless_min_radius_factor = 2;
+  /// A boundary-graph component that closes no loop still gives boundary points when its
+  /// longest path has at least this many times the loop-length rule's minimum of vertices
+  /// (a scan border broken on a grazing stretch); noise clusters are bushy, not long.
+  double open_chain_factor = 8;
+};
+
+/// \throws std::invalid_argument naming `function` and the option when a value is out of range
+///         (the stages check their own options as they run).
+void check_detection_options(const Detection_options& options, const char* function);
+
+} // namespace holes3d
+
+#endif // HOLES3D_CORE_DETECTION_OPTIONS_H

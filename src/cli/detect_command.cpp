@@ -1,0 +1,185 @@
+#include "detect_command.h"
+
+#include "arguments.h"
+#include "cloud_input.h"
+#include "detect_outputs.h"
+#include "detect_summary.h"
+#include "output_directory.h"
+#include "run_record.h"
+#include "stage_display.h"
+
+#include <holes3d/core/detection.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <vector>
+
+namespace holes3d::cli {
+
+namespace {
+
+const std::vector<Detection_method> methods = {
+    Detection_method::combined, Detection_method::feature, Detection_method::topological};
+const std::vector<Surface_rule> surface_rules = {Surface_rule::not_physical,
+                                                 Surface_rule::parallel_chain};
+const std::vector<Hole_plane> hole_planes = {Hole_plane::opening, Hole_plane::boundary};
+const std::vector<Boundary_kind> boundary_kinds = {Boundary_kind::tightest, Boundary_kind::minimal,
+                                                   Boundary_kind::search,
+                                                   Boundary_kind::constricted};
+
+/// The value of `values` whose name (as the core spells it) is `text`.
+template <class Enum>
+Enum parse_enum(const std::string& option, const std::string& text, const std::vector<Enum>& values)
+{
+  std::vector<std::string> names;
+  for (Enum value : values)
+    names.emplace_back(to_string(value));
+  return values[parse_choice(option, text, names)];
+}
+
+std::string format(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+std::string files_footer()
+{
+  std::string text = "Files in DIR, all replaced together at the end (a failed run leaves none):\n";
+  for (const Output_file_description& file : detect_output_files())
+    text += "  " + std::string(file.name) + std::string(14 - std::string(file.name).size(), ' ') +
+            file.description + "\n";
+  return text + "JSON keys: command cloud out points spacing radius k betti_0 betti_1 (null for "
+                "--method feature)\nloops holes (loops not outer) loop_types {surface physical "
+                "outer unknown} boundary_points warnings seconds.";
+}
+
+} // namespace
+
+CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
+{
+  const Detection_options defaults;
+  CLI::App* detect = app.add_subcommand(
+      "detect", "Hole boundaries: boundary points and one closed loop per hole or outer border, "
+                "written as files into an output directory");
+  add_cloud_options(*detect, arguments.cloud);
+  detect
+      ->add_option("-o,--out", arguments.out,
+                   "Output directory, created if missing (default: NAME.holes next to the "
+                   "cloud, NAME its file name without the extension)")
+      ->type_name("DIR");
+  detect
+      ->add_option("--threshold", arguments.threshold,
+                   "Boundary probability above which a point is a boundary candidate, in [0, 1] "
+                   "(default: " +
+                       format(defaults.threshold) + ")")
+      ->type_name("T");
+  detect
+      ->add_option("--method", arguments.method,
+                   "combined: boundary-graph loops seeded by the minimal 1-cycles, plus loops "
+                   "the topology cannot see (outer borders); feature: boundary-graph loops "
+                   "only; topological: minimal 1-cycles and their constriction only (default: "
+                   "combined)")
+      ->type_name("combined|feature|topological");
+  detect
+      ->add_option("--boundary", arguments.boundary,
+                   "Which of a loop's boundaries loops.txt carries: tightest (the tightest "
+                   "closed one on the rim), minimal (1-cycle), search (boundary-graph loop) or "
+                   "constricted (default: tightest)")
+      ->type_name("tightest|minimal|search|constricted");
+  detect
+      ->add_option("--surface-rule", arguments.surface_rule,
+                   "Which holes are surface holes: not_physical (every hole without an "
+                   "orthogonal chain of 25 %) or parallel_chain (the thesis: a parallel chain "
+                   "of 25 %, else unknown) (default: not_physical)")
+      ->type_name("not_physical|parallel_chain");
+  detect
+      ->add_option("--hole-plane", arguments.hole_plane,
+                   "Whose least-squares plane is a hole's plane in the classification: opening "
+                   "(the tightest 1-cycle around the hole, when there is one) or boundary (the "
+                   "reported boundary's own, as in the thesis) (default: opening)")
+      ->type_name("opening|boundary");
+  detect->add_flag("--estimate-normals", arguments.estimate_normals,
+                   "Estimate normals (PCA) even when the cloud's file has some (PLY nx ny nz, "
+                   "XYZ with 6 columns, NOFF); by default the file's normals are used");
+  detect->footer(files_footer());
+  return detect;
+}
+
+std::string default_output_directory(const std::string& cloud)
+{
+  const std::filesystem::path path(cloud);
+  return (path.parent_path() / (path.stem().string() + ".holes")).string();
+}
+
+void run_detect_command(const Detect_arguments& arguments)
+{
+  const Cloud_options cloud_options = parse_cloud_arguments(arguments.cloud);
+  Detection_options options;
+  options.neighborhood = cloud_options.neighborhood;
+  if (!arguments.threshold.empty())
+    options.threshold = parse_fraction("--threshold", arguments.threshold);
+  if (!arguments.method.empty())
+    options.method = parse_enum("--method", arguments.method, methods);
+  if (!arguments.boundary.empty())
+    options.boundary = parse_enum("--boundary", arguments.boundary, boundary_kinds);
+  if (!arguments.surface_rule.empty())
+    options.hole_classification.surface_rule =
+        parse_enum("--surface-rule", arguments.surface_rule, surface_rules);
+  if (!arguments.hole_plane.empty())
+    options.hole_plane = parse_enum("--hole-plane", arguments.hole_plane, hole_planes);
+
+  const Thread_limit threads(cloud_options.threads);
+  const Execution execution = cloud_options.execution();
+  const std::string& cloud = cloud_options.cloud;
+  Run_record record;
+  record.command = "detect";
+  record.cloud = cloud;
+  record.out = arguments.out.empty() ? default_output_directory(cloud) : arguments.out;
+  record.threads = Thread_limit::active(execution);
+  record.default_radius = options.neighborhood.epsilon == 0;
+  const Progress_callback display = stage_display(cloud_options.quiet);
+  Stage_clock clock(record.seconds, display);
+
+  // The default directory is named after the cloud: a missing cloud is the error to report,
+  // not the directory (read_points names the problem).
+  if (arguments.out.empty() && !std::filesystem::is_regular_file(cloud))
+    read_cloud(cloud);
+  // Before any work: a run that cannot write its result fails at once.
+  std::vector<std::string> names;
+  for (const Output_file_description& file : detect_output_files())
+    names.emplace_back(file.name);
+  Output_directory directory(record.out, names);
+
+  clock.start("read", 0);
+  Point_cloud input = read_cloud_with_normals(cloud);
+  if (arguments.estimate_normals)
+    input.normals.reset();
+  record.points = input.points.size();
+  clock.start("estimate", 0);
+  check_graph_size(input.points, cloud, options.neighborhood, execution);
+  clock.stop();
+
+  const Detection detection = detect_holes_in_coordinates(
+      input.points, options, input.normals ? &*input.normals : nullptr, execution, display);
+  record.seconds.insert(record.seconds.end(), detection.diagnostics.seconds.begin(),
+                        detection.diagnostics.seconds.end());
+  // report.json gets the total up to here; the terminal output adds the writing.
+  Run_record reported = record;
+  reported.seconds.emplace_back("total", clock.elapsed());
+
+  clock.start("write", 1);
+  for (const Output_file_description& file : detect_output_files())
+    directory.write(file.name, file.content(reported, input.points, detection));
+  directory.publish();
+  clock.stop();
+  record.seconds.emplace_back("total", clock.elapsed());
+
+  if (!cloud_options.quiet)
+    std::cerr << detect_summary_text(record, detection) << std::flush;
+  std::cout << detect_json_line(record, detection) << std::endl;
+}
+
+} // namespace holes3d::cli

@@ -1,0 +1,49 @@
+#include "stage_display.h"
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include <unistd.h>
+
+namespace holes3d::cli {
+
+namespace {
+
+std::string describe(const std::string& stage)
+{
+  static const std::map<std::string, std::string> descriptions = {
+      {"read", "reading the cloud"},
+      {"estimate", "checking the size of the graph"},
+      {"neighborhood", "building the neighbourhood graph"},
+      {"normals", "estimating normals"},
+      {"criteria", "computing the boundary probabilities"},
+      {"rips", "building the Rips complex"},
+      {"persistence", "computing persistence"},
+      {"cycles", "extracting the minimal cycles"},
+      {"boundaries", "extracting the minimal cycles"},
+      {"boundary_graph", "building the boundary graph"},
+      {"loops", "extracting the boundary loops"},
+      {"metrics", "measuring the loops"},
+      {"classification", "classifying the holes"},
+      {"write", "writing the results"}};
+  const auto found = descriptions.find(stage);
+  return found == descriptions.end() ? stage : found->second;
+}
+
+} // namespace
+
+Progress_callback stage_display(bool quiet)
+{
+  if (quiet || !::isatty(STDERR_FILENO))
+    return {};
+  return [](const std::string& stage, double fraction) {
+    if (stage != "done")
+      std::cerr << "holes3d: " << describe(stage) << " (" << std::lround(100 * fraction) << " %)..."
+                << std::endl;
+    return true;
+  };
+}
+
+} // namespace holes3d::cli

@@ -1,0 +1,66 @@
+#include <holes3d/core/detection_options.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace holes3d {
+
+const char* to_string(Detection_method method)
+{
+  switch (method) {
+  case Detection_method::combined:
+    return "combined";
+  case Detection_method::feature:
+    return "feature";
+  case Detection_method::topological:
+    return "topological";
+  }
+  return "?";
+}
+
+const char* to_string(Boundary_kind kind)
+{
+  switch (kind) {
+  case Boundary_kind::tightest:
+    return "tightest";
+  case Boundary_kind::minimal:
+    return "minimal";
+  case Boundary_kind::search:
+    return "search";
+  case Boundary_kind::constricted:
+    return "constricted";
+  }
+  return "?";
+}
+
+const char* to_string(Hole_plane plane)
+{
+  switch (plane) {
+  case Hole_plane::boundary:
+    return "boundary";
+  case Hole_plane::opening:
+    return "opening";
+  }
+  return "?";
+}
+
+void check_detection_options(const Detection_options& options, const char* function)
+{
+  const auto check = [function](bool valid, const char* name, const char* range, double value) {
+    if (!valid)
+      throw std::invalid_argument(std::string(function) + ": " + name + " must be " + range +
+                                  ", got " + std::to_string(value));
+  };
+  check(options.threshold >= 0 && options.threshold <= 1, "threshold", "in [0, 1]",
+        options.threshold);
+  check(options.outer_occupancy >= 0 && options.outer_occupancy <= 1, "outer_occupancy",
+        "in [0, 1]", options.outer_occupancy);
+  for (const auto& [value, name] :
+       {std::pair{options.min_hole_radius_factor, "min_hole_radius_factor"},
+        std::pair{options.rimless_min_radius_factor, "rimless_min_radius_factor"},
+        std::pair{options.open_chain_factor, "open_chain_factor"}})
+    check(std::isfinite(value) && value >= 0, name, "finite and >= 0", value);
+}
+
+} // namespace holes3d

@@ -1,0 +1,130 @@
+// The detection pipeline (ALGORITHMS.md sections 0-7) as a list of stages; each stage is a
+// function of its own file. Loops come from the boundary graph (features); the minimal
+// 1-cycles (topology) seed the search and give each hole they see its minimal and constricted
+// boundaries. A loop is an outer border when data fill it, a hole when it surrounds a gap wider
+// than the sampling's own; otherwise it is dropped.
+#include <holes3d/core/detection.h>
+
+#include <holes3d/core/spacing.h>
+
+#include "boundary_loops.h"
+#include "boundary_points.h"
+#include "cycle_attachment.h"
+#include "detection_warnings.h"
+#include "loop_classification.h"
+#include "loop_grouping.h"
+#include "loop_judgement.h"
+#include "topological_holes.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace holes3d {
+
+namespace {
+
+/// What a cancelled run returns: its options and the stages' times up to the cancellation.
+Detection cancelled(const Detection& detection, Stage_clock& clock)
+{
+  clock.stop();
+  Detection result;
+  result.options = detection.options;
+  result.user_normals = detection.user_normals;
+  result.interrupted = true;
+  result.diagnostics.seconds = detection.diagnostics.seconds;
+  return result;
+}
+
+void record_scale(Detection& detection, const Neighborhood& neighborhood,
+                  const Point_coordinates& points)
+{
+  detection.diagnostics.scale = neighborhood.scale;
+  detection.options.neighborhood.epsilon = neighborhood.scale.epsilon;
+  detection.options.neighborhood.k = neighborhood.scale.k;
+  detection.diagnostics.graph_edges = neighborhood.graph.number_of_edges();
+  detection.diagnostics.sampling_irregularity = sampling_irregularity(points, neighborhood.graph);
+}
+
+} // namespace
+
+Detection detect_holes_in_coordinates(const Point_coordinates& points,
+                                      const Detection_options& options,
+                                      const Normal_vectors* normals, Execution execution,
+                                      const Progress_callback& progress)
+{
+  check_detection_options(options, "detect_holes");
+  if (normals && normals->size() != points.size())
+    throw std::invalid_argument("detect_holes: " + std::to_string(normals->size()) +
+                                " normals for " + std::to_string(points.size()) + " points");
+  // Each stage: announced (and maybe cancelled), run, its results stored.
+  Detection detection;
+  detection.options = options;
+  detection.user_normals = normals != nullptr;
+  Detection_diagnostics& diagnostics = detection.diagnostics;
+  Point_results& per_point = detection.per_point;
+  Stage_clock clock(diagnostics.seconds, progress);
+
+  if (!clock.start("neighborhood", 0))
+    return cancelled(detection, clock);
+  const Neighborhood neighborhood = build_neighborhood(points, options.neighborhood, execution);
+  record_scale(detection, neighborhood, points);
+  const double epsilon = neighborhood.scale.epsilon;
+  const double spacing = neighborhood.scale.average_spacing > 0
+                             ? neighborhood.scale.average_spacing
+                             : epsilon / options.neighborhood.epsilon_factor;
+
+  if (!clock.start("normals", 0.21))
+    return cancelled(detection, clock);
+  per_point.normals = normals ? *normals : estimate_normals(points, neighborhood.graph, execution);
+
+  if (!clock.start("criteria", 0.23))
+    return cancelled(detection, clock);
+  per_point.criteria = compute_boundary_criteria(points, neighborhood.graph, per_point.normals,
+                                                 options.criteria, execution);
+  per_point.candidates = select_boundary_candidates(per_point.criteria, options.threshold);
+
+  internal::Topological_holes topology;
+  if (options.method != Detection_method::feature) {
+    topology = internal::find_topological_holes(points, neighborhood, per_point.criteria,
+                                                options.reduction, execution, clock, 0.30, 0.55);
+    if (!topology.completed)
+      return cancelled(detection, clock);
+    diagnostics.betti_0 = topology.betti_0;
+    diagnostics.betti_1 = topology.betti_1;
+  }
+
+  internal::Loop_judge judge(points, neighborhood.graph, per_point.criteria, spacing, epsilon,
+                             diagnostics.sampling_irregularity, options);
+  if (options.method == Detection_method::topological) {
+    if (!clock.start("metrics", 0.85))
+      return cancelled(detection, clock);
+    detection.loops = internal::loops_from_cycles(topology.cycles, judge);
+  } else {
+    internal::Boundary_loops found =
+        internal::find_boundary_loops(points, per_point.criteria, per_point.candidates, epsilon,
+                                      topology.cycles, options, clock, 0.85, 0.06);
+    if (!found.completed || !clock.start("metrics", 0.91))
+      return cancelled(detection, clock);
+    diagnostics.boundary_graph_edges = found.graph_edges;
+    diagnostics.searches = found.searches;
+    detection.open_chains = std::move(found.open_chains);
+    detection.loops = internal::group_boundary_loops(found.loops, judge, points.size());
+    internal::attach_cycles(detection.loops, topology.cycles, points, neighborhood.graph,
+                            per_point.candidates, options, judge);
+  }
+
+  if (!detection.loops.empty() && !clock.start("classification", 0.97))
+    return cancelled(detection, clock);
+  internal::classify_loops(detection.loops, points, per_point.normals, per_point.candidates,
+                           options, judge.axis_margin());
+  internal::order_loops(detection.loops);
+  per_point.loop_of_point = internal::loop_of_each_point(detection.loops, points.size());
+  per_point.boundary_points =
+      internal::reported_boundary_points(detection.loops, detection.open_chains, points,
+                                         neighborhood.graph, per_point.candidates, spacing);
+  diagnostics.warnings = internal::detection_warnings(detection, points, neighborhood.graph);
+  clock.stop();
+  return detection;
+}
+
+} // namespace holes3d

@@ -1,0 +1,24 @@
+// The last judgement on each loop (ALGORITHMS.md section 7): which of its boundaries to report,
+// and its type from the dot array of that boundary's normals against the hole's plane.
+#ifndef HOLES3D_SRC_CORE_LOOP_CLASSIFICATION_H
+#define HOLES3D_SRC_CORE_LOOP_CLASSIFICATION_H
+
+#include <holes3d/core/detection.h>
+
+#include <vector>
+
+namespace holes3d::internal {
+
+/// Sets each loop's `chosen` boundary (Detection_options::boundary; `tightest`: the shortest
+/// closed boundary with at least 90 % of its vertices candidates, else the first closed one of
+/// search, minimal and constricted, else the first it has), its classification and, unless it
+/// is an outer border, its type: physical for a rimless hole (surrounded by surface by
+/// definition), else the classification's. `axis_margin` bounds how far an opening may stray
+/// from the boundary's axis (Hole_plane::opening).
+void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& points,
+                    const Normal_vectors& normals, const Boundary_candidates& candidates,
+                    const Detection_options& options, double axis_margin);
+
+} // namespace holes3d::internal
+
+#endif // HOLES3D_SRC_CORE_LOOP_CLASSIFICATION_H

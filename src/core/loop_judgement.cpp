@@ -1,0 +1,74 @@
+#include "loop_judgement.h"
+
+#include <holes3d/internal/vector_3.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace holes3d::internal {
+
+namespace {
+
+std::vector<Point_id> rotate_to_shortest_closing_step(std::vector<Point_id> loop,
+                                                      const Point_coordinates& points)
+{
+  const std::size_t m = loop.size();
+  std::size_t best = 0;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < m; ++i) {
+    const double d = squared_distance(points[loop[i]], points[loop[(i + 1) % m]]);
+    if (d < shortest) {
+      shortest = d;
+      best = (i + 1) % m;
+    }
+  }
+  std::rotate(loop.begin(), loop.begin() + static_cast<std::ptrdiff_t>(best), loop.end());
+  return loop;
+}
+
+} // namespace
+
+Loop_judge::Loop_judge(const Point_coordinates& points, const Neighborhood_graph& graph,
+                       const std::vector<Boundary_criteria>& criteria, double spacing,
+                       double epsilon, double irregularity, const Detection_options& options)
+    : points_(points), graph_(graph), criteria_(criteria), spacing_(spacing), epsilon_(epsilon),
+      irregularity_(irregularity), options_(options), marks_(points.size())
+{
+  probabilities_.reserve(criteria.size());
+  for (const Boundary_criteria& c : criteria)
+    probabilities_.push_back(c.probability);
+}
+
+Loop_boundary Loop_judge::measure(const std::vector<Point_id>& loop)
+{
+  std::vector<Point_id> rotated = rotate_to_shortest_closing_step(loop, points_);
+  Loop_metrics metrics =
+      measure_loop(points_, graph_, probabilities_, rotated, spacing_, 2 * epsilon_, marks_);
+  return Loop_boundary{std::move(rotated), metrics};
+}
+
+double Loop_judge::local_spacing(const std::vector<Point_id>& loop) const
+{
+  double sum = 0;
+  for (Point_id p : loop)
+    sum += criteria_[p].mean_distance;
+  return loop.empty() ? 0.0 : sum / double(loop.size());
+}
+
+Loop_verdict Loop_judge::judge(const Loop_metrics& metrics, double spacing_here) const
+{
+  // A border around data encloses at least a strip of data half a spacing wide (its length x
+  // spacing / 4: thinner than the sampling resolves); a zigzag across a rim band or a noise
+  // cycle encloses next to nothing, and its one or two interior points fill that.
+  const bool encloses_area = 4 * metrics.area >= metrics.length * spacing_here;
+  if (encloses_area &&
+      (metrics.interior_occupancy > options_.outer_occupancy || metrics.data_side > 0.5))
+    return Loop_verdict::outer;
+  // A sliver, or a gap of the sampling itself: random sampling leaves empty circles of about
+  // one r_p, a mesh's vertices none; how wide they get grows with the irregularity.
+  if (metrics.empty_radius < options_.min_hole_radius_factor * irregularity_ * spacing_here)
+    return Loop_verdict::no_gap;
+  return Loop_verdict::hole;
+}
+
+} // namespace holes3d::internal

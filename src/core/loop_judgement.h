@@ -1,0 +1,50 @@
+// Measuring a candidate loop and judging what it bounds: an outer border (data inside), a hole
+// (a gap wider than the sampling's own) or nothing worth reporting (a sliver between two
+// strands of one rim band, a gap of random sampling).
+#ifndef HOLES3D_SRC_CORE_LOOP_JUDGEMENT_H
+#define HOLES3D_SRC_CORE_LOOP_JUDGEMENT_H
+
+#include <holes3d/core/detection.h>
+#include <holes3d/internal/surface_patch.h>
+
+#include <vector>
+
+namespace holes3d::internal {
+
+enum class Loop_verdict { hole, outer, no_gap };
+
+/// What measuring and judging a loop needs from the earlier stages.
+class Loop_judge
+{
+public:
+  /// `spacing`: the cloud's average spacing (occupancy cells); `irregularity`: of the sampling.
+  Loop_judge(const Point_coordinates& points, const Neighborhood_graph& graph,
+             const std::vector<Boundary_criteria>& criteria, double spacing, double epsilon,
+             double irregularity, const Detection_options& options);
+
+  /// The loop started after its shortest step (a reader that checks only the closing step
+  /// sees the tightest one) and its metrics; a step longer than 2 epsilon opens it.
+  Loop_boundary measure(const std::vector<Point_id>& loop);
+  /// The mean r_p of the loop's vertices.
+  double local_spacing(const std::vector<Point_id>& loop) const;
+  /// `local_spacing` of the loop's vertices.
+  Loop_verdict judge(const Loop_metrics& metrics, double local_spacing) const;
+
+  /// 2 x the average spacing: how far a through-hole's 1-cycles may stray from its loop's axis.
+  double axis_margin() const { return 2 * spacing_; }
+
+private:
+  const Point_coordinates& points_;
+  const Neighborhood_graph& graph_;
+  const std::vector<Boundary_criteria>& criteria_;
+  std::vector<double> probabilities_;
+  double spacing_;
+  double epsilon_;
+  double irregularity_;
+  const Detection_options& options_;
+  Point_marks marks_;
+};
+
+} // namespace holes3d::internal
+
+#endif // HOLES3D_SRC_CORE_LOOP_JUDGEMENT_H

@@ -1,0 +1,42 @@
+#include "topological_holes.h"
+
+#include <holes3d/core/persistence.h>
+#include <holes3d/core/rips_complex_2.h>
+
+#include <algorithm>
+#include <array>
+
+namespace holes3d::internal {
+
+Topological_holes find_topological_holes(const Point_coordinates& points,
+                                         const Neighborhood& neighborhood,
+                                         const std::vector<Boundary_criteria>& criteria,
+                                         Reduction reduction, Execution execution,
+                                         Stage_clock& clock, double fraction, double share)
+{
+  Topological_holes result;
+  // Shares of the three stages in the topology's time (measured at 1M points).
+  if (!clock.start("rips", fraction))
+    return result;
+  const Rips_complex_2 complex =
+      build_rips_complex_2(points, neighborhood.graph, neighborhood.scale.epsilon, execution);
+  if (!clock.start("persistence", fraction + 0.25 * share))
+    return result;
+  const Persistence persistence = compute_persistence(complex, reduction, execution);
+  result.betti_0 = persistence.betti_0;
+  result.betti_1 = persistence.betti_1;
+  if (!clock.start("cycles", fraction + 0.55 * share))
+    return result;
+  std::vector<std::array<Point_id, 2>> shortcuts(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p)
+    shortcuts[p] = criteria[p].max_angle_vertices;
+  result.cycles =
+      extract_topological_boundaries(points, complex, persistence, execution, shortcuts);
+  result.cycles.erase(std::remove_if(result.cycles.begin(), result.cycles.end(),
+                                     [](const Topological_boundary& b) { return !b.is_hole; }),
+                      result.cycles.end());
+  result.completed = true;
+  return result;
+}
+
+} // namespace holes3d::internal
