@@ -15,7 +15,8 @@ std::string quoted(const std::string& text)
   return "'" + text + "'";
 }
 
-// Any finite double, optionally with a leading '+'.
+} // namespace
+
 double parse_finite_number(const std::string& option, const std::string& text)
 {
   const char* first = text.data();
@@ -32,8 +33,6 @@ double parse_finite_number(const std::string& option, const std::string& text)
     throw Usage_error(option + ": must be a finite number, got " + quoted(text));
   return value;
 }
-
-} // namespace
 
 double parse_positive_number(const std::string& option, const std::string& text)
 {

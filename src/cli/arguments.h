@@ -18,6 +18,10 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// Any finite number (a leading '+' allowed): rejects NaN, infinities and trailing text.
+/// \throws Usage_error naming `option`.
+double parse_finite_number(const std::string& option, const std::string& text);
+
 /// A positive finite number: rejects 0, negatives, NaN, infinities and trailing text.
 /// \throws Usage_error naming `option`.
 double parse_positive_number(const std::string& option, const std::string& text);

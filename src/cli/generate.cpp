@@ -14,9 +14,13 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace holes3d::cli {
@@ -38,16 +42,25 @@ std::vector<std::string> kind_names()
   return names;
 }
 
-std::uint64_t parse_seed(const std::string& text)
+/// An integer >= 0 (no sign, no fraction, no exponent).
+std::uint64_t parse_natural(const std::string& option, const std::string& text)
 {
   std::uint64_t value = 0;
   const char* last = text.data() + text.size();
   const auto [end, error] = std::from_chars(text.data(), last, value);
   if (error == std::errc::result_out_of_range)
-    throw Usage_error("--seed: '" + text + "' is too large (at most 2^64 - 1)");
+    throw Usage_error(option + ": '" + text + "' is too large (at most 2^64 - 1)");
   if (error != std::errc() || end != last || text.empty())
-    throw Usage_error("--seed: must be an integer >= 0, got '" + text + "'");
+    throw Usage_error(option + ": must be an integer >= 0, got '" + text + "'");
   return value;
+}
+
+std::vector<std::string> sampling_names()
+{
+  std::vector<std::string> names;
+  for (Scene_sampling sampling : scene_samplings())
+    names.emplace_back(to_string(sampling));
+  return names;
 }
 
 bool ends_with(const std::string& text, const std::string& suffix)
@@ -132,6 +145,35 @@ Json hole_json(const Scene_hole& hole)
   return j;
 }
 
+std::string format(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+/// The command that makes the scene, with the options that differ from the kind's defaults
+/// (points, noise and seed have keys of their own).
+std::string generator_command(const Scene& scene)
+{
+  const Scene_options& options = scene.options;
+  const Scene_options defaults = default_scene_options(scene.kind);
+  std::string command = std::string("holes3d generate ") + to_string(scene.kind);
+  if (options.sampling != defaults.sampling)
+    command += std::string(" --sampling ") + to_string(options.sampling);
+  const std::pair<const char*, std::optional<double> Scene_options::*> numbers[] = {
+      {"--view-angle", &Scene_options::view_angle},
+      {"--perspective", &Scene_options::perspective},
+      {"--thickness", &Scene_options::thickness},
+      {"--bend", &Scene_options::bend}};
+  for (const auto& [flag, member] : numbers)
+    if (options.*member && options.*member != defaults.*member)
+      command += std::string(" ") + flag + " " + format(*(options.*member));
+  if (options.holes && options.holes != defaults.holes)
+    command += " --holes " + std::to_string(*options.holes);
+  return command;
+}
+
 std::string ground_truth_text(const Scene& scene, const std::string& name, const std::string& cloud,
                               const std::string& normals)
 {
@@ -143,7 +185,7 @@ std::string ground_truth_text(const Scene& scene, const std::string& name, const
   Json gt;
   gt["format"] = "holebench-gt/1";
   gt["name"] = name;
-  gt["generator"] = std::string("holes3d generate ") + to_string(scene.kind);
+  gt["generator"] = generator_command(scene);
   gt["seed"] = scene.seed;
   gt["cloud"] = cloud;
   gt["cloud_normals"] = normals;
@@ -156,7 +198,15 @@ std::string ground_truth_text(const Scene& scene, const std::string& name, const
   gt["n_physical"] = physical;
   gt["n_outer"] = outer;
   Json params;
-  params["sampling"] = "uniform";
+  params["sampling"] = to_string(scene.options.sampling);
+  if (scene.options.sampling == Scene_sampling::grid)
+    params["jitter"] = scene.jitter;
+  if (scene.options.sampling == Scene_sampling::scanlines) {
+    params["aniso"] = scene.anisotropy;
+    params["ray_step"] = round_to(scene.ray_step, 1e9);
+    params["noise_along"] = "ray";
+    params["rim_band_unit"] = "sensor ray";
+  }
   params["noise_sigma"] = round_to(scene.noise_sigma, 1e7);
   params["noise_sigma_rel"] = scene.noise_sigma_relative;
   params["density_gradient"] = nullptr;
@@ -166,7 +216,9 @@ std::string ground_truth_text(const Scene& scene, const std::string& name, const
   if (scene.view_direction) {
     Json view;
     view["direction"] = vector_json(*scene.view_direction);
-    view["camera"] = nullptr;
+    view["camera"] = scene.sensor_position ? vector_json(*scene.sensor_position) : Json(nullptr);
+    if (scene.options.sampling == Scene_sampling::scanlines)
+      view["center"] = vector_json(scene.sensor_center);
     view["grazing_limit_deg"] = scene.grazing_limit_degrees;
     gt["view"] = view;
   } else {
@@ -178,15 +230,14 @@ std::string ground_truth_text(const Scene& scene, const std::string& name, const
     holes.push_back(hole_json(hole));
   gt["holes"] = holes;
   gt["outliers"] = Json::array();
-  gt["boundary_labels"] = scene.boundary_labels;
-  return gt.dump() + "\n";
-}
-
-std::string format(double value)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
+  // The per-point labels are written directly: as JSON values, millions of them would take
+  // gigabytes. The text is what dump() writes for them.
+  std::string text = gt.dump();
+  text.pop_back(); // the closing brace
+  text += ",\"boundary_labels\":[";
+  for (std::size_t i = 0; i < scene.boundary_labels.size(); ++i)
+    text += (i == 0 ? "" : ",") + std::to_string(scene.boundary_labels[i]);
+  return text + "]}\n";
 }
 
 } // namespace
@@ -204,15 +255,46 @@ CLI::App* add_generate_command(CLI::App& app, Generate_arguments& arguments)
       ->add_option("-n,--points", arguments.points,
                    "Points in the cloud, " + std::to_string(minimum_scene_points) + " to " +
                        std::to_string(maximum_scene_points) +
-                       " (default: per kind, 3000 for pipe to 16000)")
+                       "; grid and scanlines: to within 1 % (default: per kind, 3000 for pipe "
+                       "to 20000)")
       ->type_name("N");
   command
       ->add_option("--noise", arguments.noise,
-                   "Gaussian noise along the normal, sigma as a fraction of the spacing, in [0, "
-                   "1] (default: 0.1)")
+                   "Gaussian noise along the normal (along the ray for scanlines), sigma as a "
+                   "fraction of the spacing, in [0, 1] (default: 0.1)")
       ->type_name("SIGMA");
   command->add_option("--seed", arguments.seed, "Random seed, an integer >= 0 (default: 1)")
       ->type_name("S");
+  command
+      ->add_option("--sampling", arguments.sampling,
+                   "uniform: random over the area; grid: a jittered grid of equal-area cells; "
+                   "scanlines (scans): the sensor's rays, lines twice as far apart as the rays "
+                   "on them (default: uniform)")
+      ->type_name("uniform|grid|scanlines");
+  command
+      ->add_option("--view-angle", arguments.view_angle,
+                   "Scans: degrees between the view and the plate's normal (0 to 80, default "
+                   "35) or the torus axis (0 to 55, default 20)")
+      ->type_name("DEG");
+  command
+      ->add_option("--perspective", arguments.perspective,
+                   "Scans: a pinhole sensor at this distance from the object, 2 to 1000 (the "
+                   "plate is 1.6 long; default: orthographic)")
+      ->type_name("DIST");
+  command
+      ->add_option("--thickness", arguments.thickness,
+                   "Drilled plates: 0.05 to 0.6 (default 0.15); thick_pipe: the wall, 0.04 to "
+                   "0.3 (default 0.15)")
+      ->type_name("T");
+  command
+      ->add_option("--bend", arguments.bend,
+                   "bent_pipe: degrees between the end axes, 0 to 180 (default 120)")
+      ->type_name("DEG");
+  command
+      ->add_option("--holes", arguments.holes,
+                   "spheroid_holes: holes, 1 to 60 (default 30); plate_drilled_scan: small "
+                   "missing-data holes on the top, 0 to 40 (default 0)")
+      ->type_name("N");
   command
       ->add_option("-o,--out", arguments.out,
                    "The cloud, FILE.ply; FILE.normals.ply and FILE.gt.json are written beside it")
@@ -220,11 +302,11 @@ CLI::App* add_generate_command(CLI::App& app, Generate_arguments& arguments)
       ->type_name("FILE.ply");
   command->add_flag("-q,--quiet", arguments.quiet, "No summary on stderr (the JSON line stays)");
   command->footer(
-      "Sampling: uniform random over the surface area; scans keep the points that face the "
-      "sensor\n(within 85 degrees) and are not occluded. Rim points: within 1.5 x the spacing "
-      "of the true\nrim curve. The same arguments write the same bytes.\n"
-      "JSON keys: command kind seed points noise spacing holes {surface physical outer} out "
-      "normals\nground_truth.");
+      "Scans keep the points that face the sensor (within 85 degrees of the ray) and are not\n"
+      "occluded. Rim points: within 1.5 x the spacing of the true rim curve (scanlines: within "
+      "1.5\nrays of it in the sensor's grid). The same arguments write the same bytes.\n"
+      "JSON keys: command kind seed points noise sampling spacing holes {surface physical "
+      "outer} out\nnormals ground_truth.");
   return command;
 }
 
@@ -233,21 +315,39 @@ void run_generate(const Generate_arguments& arguments)
   const std::vector<std::string> names = kind_names();
   const Scene_kind kind = scene_kinds()[parse_choice("KIND", arguments.kind, names)];
   Scene_options options;
-  if (!arguments.points.empty()) {
+  if (!arguments.points.empty())
     options.points = parse_positive_integer("--points", arguments.points);
-    if (options.points < minimum_scene_points || options.points > maximum_scene_points)
-      throw Usage_error("--points: must be between " + std::to_string(minimum_scene_points) +
-                        " and " + std::to_string(maximum_scene_points) + ", got " +
-                        arguments.points);
-  }
   if (!arguments.noise.empty())
     options.noise = parse_fraction("--noise", arguments.noise);
   if (!arguments.seed.empty())
-    options.seed = parse_seed(arguments.seed);
+    options.seed = parse_natural("--seed", arguments.seed);
+  if (!arguments.sampling.empty())
+    options.sampling =
+        scene_samplings()[parse_choice("--sampling", arguments.sampling, sampling_names())];
+  const std::pair<const std::string*, std::optional<double> Scene_options::*> numbers[] = {
+      {&arguments.view_angle, &Scene_options::view_angle},
+      {&arguments.perspective, &Scene_options::perspective},
+      {&arguments.thickness, &Scene_options::thickness},
+      {&arguments.bend, &Scene_options::bend}};
+  const char* flags[] = {"--view-angle", "--perspective", "--thickness", "--bend"};
+  for (std::size_t i = 0; i < std::size(numbers); ++i)
+    if (!numbers[i].first->empty())
+      options.*numbers[i].second = parse_finite_number(flags[i], *numbers[i].first);
+  if (!arguments.holes.empty())
+    options.holes = parse_natural("--holes", arguments.holes);
   if (!ends_with(arguments.out, ".ply") || ends_with(arguments.out, ".normals.ply") ||
       std::filesystem::path(arguments.out).filename() == ".ply")
     throw Usage_error("--out: must name a FILE.ply (not FILE.normals.ply), got '" + arguments.out +
                       "'");
+  // The library names the option first ("view-angle: ..."); here it is a flag.
+  const auto usage = [](const std::invalid_argument& error) {
+    return Usage_error(std::string("--") + error.what());
+  };
+  try {
+    check_scene_options(kind, options);
+  } catch (const std::invalid_argument& error) {
+    throw usage(error);
+  }
 
   const std::string base = arguments.out.substr(0, arguments.out.size() - 4);
   const std::string name = std::filesystem::path(base).filename().string();
@@ -256,7 +356,15 @@ void run_generate(const Generate_arguments& arguments)
   Output_file normals_file(base + ".normals.ply");
   Output_file truth_file(base + ".gt.json");
 
-  const Scene scene = generate_scene(kind, options);
+  // Some limits show only while the scene is planned (a sensor's grazing limit crossing the
+  // plate's side, holes that do not fit).
+  const Scene scene = [&] {
+    try {
+      return generate_scene(kind, options);
+    } catch (const std::invalid_argument& error) {
+      throw usage(error);
+    }
+  }();
   const std::string comment =
       std::string("holes3d generate ") + to_string(kind) + " seed " + std::to_string(scene.seed);
   cloud_file.write(ply_bytes(scene, comment, false));
@@ -287,6 +395,7 @@ void run_generate(const Generate_arguments& arguments)
   line["seed"] = scene.seed;
   line["points"] = scene.points.size();
   line["noise"] = scene.noise_sigma_relative;
+  line["sampling"] = to_string(scene.options.sampling);
   line["spacing"] = round_to(scene.spacing, 1e7);
   line["holes"] = {{"surface", surface}, {"physical", physical}, {"outer", outer}};
   line["out"] = arguments.out;

@@ -16,6 +16,12 @@ struct Generate_arguments
   std::string points;
   std::string noise;
   std::string seed;
+  std::string sampling;
+  std::string view_angle;
+  std::string perspective;
+  std::string thickness;
+  std::string bend;
+  std::string holes;
   std::string out;
   bool quiet = false;
 };
@@ -25,7 +31,8 @@ CLI::App* add_generate_command(CLI::App& app, Generate_arguments& arguments);
 
 /// Writes FILE.ply (binary little-endian float x y z), FILE.normals.ply (x y z nx ny nz) and
 /// FILE.gt.json, all replaced together at the end; a summary on stderr, one JSON line on stdout.
-/// \throws Usage_error for a bad kind, option or output path (exit code 2).
+/// \throws Usage_error for a bad kind, option (also one the kind does not take) or output path
+///         (exit code 2).
 void run_generate(const Generate_arguments& arguments);
 
 } // namespace holes3d::cli

@@ -772,14 +772,33 @@ print("ok" if ok else "bad")
 PYEOF
 )
 if [ "$gt_check" = ok ]; then pass "generate: the ground truth fits the cloud"; else fail "generate: ground truth" "$gt_check"; fi
-expect_error "generate: unknown kind lists the kinds" "KIND: must be one of plane_holes.*mug; got 'cube'" generate cube --out "$gen/d.ply"
+expect_error "generate: unknown kind lists the kinds" "KIND: must be one of plane_holes.*thick_pipe; got 'cube'" generate cube --out "$gen/d.ply"
 expect_error "generate: too few points" "--points: must be between 500 and" generate pipe --points 10 --out "$gen/d.ply"
 expect_error "generate: too many points" "--points: must be between 500 and" generate pipe --points 20000000 --out "$gen/d.ply"
 expect_error "generate: negative noise" "--noise: must be between 0 and 1" generate pipe --noise -0.5 --out "$gen/d.ply"
 expect_error "generate: bad seed" "--seed: must be an integer >= 0" generate pipe --seed x --out "$gen/d.ply"
 expect_error "generate: --out must be a .ply" "--out: must name a FILE.ply" generate pipe --out "$gen/d.txt"
 expect_error "generate: unwritable --out" "cannot create the output file" generate pipe --out "$gen/missing/d.ply"
+expect_error "generate: an option the kind does not take" "--view-angle: applies to the scans" generate pipe --view-angle 10 --out "$gen/d.ply"
+expect_error "generate: scan lines need a sensor" "--sampling: scanlines applies to the scans" generate mug --sampling scanlines --out "$gen/d.ply"
+expect_error "generate: unknown sampling" "--sampling: must be one of uniform, grid, scanlines" generate pipe --sampling poisson --out "$gen/d.ply"
+expect_error "generate: view angle out of range" "--view-angle: must be between 0 and 55 degrees for torus_scan, got 70" generate torus_scan --view-angle 70 --out "$gen/d.ply"
+expect_error "generate: view angle not a number" "--view-angle: 'x' is not a number" generate torus_scan --view-angle x --out "$gen/d.ply"
+expect_error "generate: sensor inside the object" "--perspective: must be between 2 and 1000" generate torus_scan --perspective 0.5 --out "$gen/d.ply"
+expect_error "generate: bend out of range" "--bend: must be between 0 and 180 degrees" generate bent_pipe --bend 200 --out "$gen/d.ply"
+expect_error "generate: holes that do not fit" "--holes: 40 small holes do not fit" generate plate_drilled_scan --points 500 --holes 40 --out "$gen/d.ply"
+expect_error "generate: a grazing limit across the plate's side" "--view-angle: the grazing limit of this sensor crosses" generate plate_drilled_scan --view-angle 28.5 --perspective 2 --out "$gen/d.ply"
 if [ -z "$(ls "$gen" | grep -v '^[abc]\.')" ]; then pass "generate: failed runs leave no files"; else fail "generate: failed runs leave files" "$(ls "$gen")"; fi
+# Scan lines, a pinhole, shape options: the same arguments write the same bytes, and the ground
+# truth records the options.
+for copy in e f; do
+  run generate torus_scan --sampling scanlines --view-angle 45 --perspective 3 --points 2000 --seed 2 --out "$gen/$copy.ply"
+done
+if [ "$rc" -eq 0 ] && cmp -s "$gen/e.ply" "$gen/f.ply" && grep -q '"generator":"holes3d generate torus_scan --sampling scanlines --view-angle 45 --perspective 3"' "$gen/f.gt.json"; then
+  pass "generate: scan lines and a pinhole, reproducible and recorded"
+else
+  fail "generate: scan lines and a pinhole" "rc $rc or files differ or generator missing"
+fi
 if [ -n "$data_dir" ]; then
   # The bundled generated examples (commands in data/README.md) are reproducible byte for byte.
   for kind in plate_drilled_scan torus_full; do
