@@ -15,6 +15,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -588,6 +589,40 @@ TEST_CASE("generate_scene: a jittered grid is more regular than random draws", "
   const double uniform = ratio(Scene_sampling::uniform), grid = ratio(Scene_sampling::grid);
   CHECK(uniform < 0.55);
   CHECK(grid > 0.75);
+}
+
+TEST_CASE("generate_scene: a jittered grid stays a grid at poles and centres", "[generate]")
+{
+  // Where a parametrisation is singular (a sphere's pole, a disc's centre) its cells would be
+  // slivers: points close together along the parallels. The grid pieces keep the median nearest
+  // neighbour near a square grid's there too.
+  const Vector axis = unit({0.2, -0.5, 0.84});
+  const std::vector<std::tuple<Scene_kind, std::size_t, Vector>> places = {
+      {Scene_kind::sphere_caps, 16000, {0, 0, -1}},
+      {Scene_kind::spheroid_holes, 15000, plus(Vector{0.1, -0.2, 0.3}, scaled(1.1, axis))},
+      {Scene_kind::spheroid_holes, 15000, minus(Vector{0.1, -0.2, 0.3}, scaled(1.1, axis))},
+      {Scene_kind::mug, 12000, {0, 0, 0}}};
+  for (const auto& [kind, points, place] : places) {
+    INFO(to_string(kind) << " near " << place[0] << " " << place[1] << " " << place[2]);
+    Scene_options options = with(points, 0, 4);
+    options.sampling = Scene_sampling::grid;
+    if (kind == Scene_kind::spheroid_holes)
+      options.holes = 1;
+    const Scene scene = generate_scene(kind, options);
+    std::vector<double> nearest;
+    for (const Vector& p : scene.points) {
+      if (distance(p, place) > 6 * scene.spacing)
+        continue;
+      double best = std::numeric_limits<double>::infinity();
+      for (const Vector& q : scene.points)
+        if (&q != &p)
+          best = std::min(best, distance(p, q));
+      nearest.push_back(best / scene.spacing);
+    }
+    REQUIRE(nearest.size() > 50);
+    std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
+    CHECK(nearest[nearest.size() / 2] > 0.65);
+  }
 }
 
 TEST_CASE("generate_scene: bad options are refused, naming the option", "[generate]")

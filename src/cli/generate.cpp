@@ -303,8 +303,9 @@ CLI::App* add_generate_command(CLI::App& app, Generate_arguments& arguments)
   command->add_flag("-q,--quiet", arguments.quiet, "No summary on stderr (the JSON line stays)");
   command->footer(
       "Scans keep the points that face the sensor (within 85 degrees of the ray) and are not\n"
-      "occluded. Rim points: within 1.5 x the spacing of the true rim curve (scanlines: within "
-      "1.5\nrays of it in the sensor's grid). The same arguments write the same bytes.\n"
+      "occluded. Rim points: within 1.5 x the spacing of the true rim curve; scanlines: within "
+      "1 ray\nof it in the sensor's grid (the range image's border pixels). The same arguments "
+      "write the\nsame bytes.\n"
       "JSON keys: command kind seed points noise sampling spacing holes {surface physical "
       "outer} out\nnormals ground_truth.");
   return command;

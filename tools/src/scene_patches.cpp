@@ -60,6 +60,48 @@ double sinc(double x)
   return std::abs(x) < 1e-6 ? 1 - x * x / 6 : std::sin(x) / x;
 }
 
+/// Shirley and Chiu's concentric map of [0, 1)^2 onto the unit disc: area-preserving, and
+/// cells stay near square (no singular centre).
+std::pair<double, double> concentric_disc(double a, double b)
+{
+  const double u = 2 * a - 1, v = 2 * b - 1;
+  if (u == 0 && v == 0)
+    return {0, 0};
+  const double r = std::abs(u) > std::abs(v) ? u : v;
+  const double angle = std::abs(u) > std::abs(v) ? pi / 4 * (v / u) : pi / 2 - pi / 4 * (u / v);
+  return {r * std::cos(angle), r * std::sin(angle)};
+}
+
+/// Grid pieces of a surface of revolution about z over [bottom, top]: two caps mapped from the
+/// concentric disc and the band between `low` and `high`. `point(z, angle)` is on the surface,
+/// `area_below(z)` the area below height z, `height(area)` its inverse; `band_aspect` the band's
+/// circumference over its meridian length.
+std::vector<Patch> revolution_grid_pieces(const std::function<Sample(double, double)>& point,
+                                          const std::function<double(double)>& area_below,
+                                          const std::function<double(double)>& height, double low,
+                                          double high, double top, double band_aspect)
+{
+  const double below = area_below(low), band = area_below(high), total = area_below(top);
+  const auto cap = [=](bool north) {
+    Patch piece;
+    piece.area = north ? total - band : below;
+    piece.map = [=](double a, double b) {
+      const auto [x, y] = concentric_disc(a, b);
+      const double share = x * x + y * y;
+      return point(north ? height(total - share * (total - band)) : height(share * below),
+                   std::atan2(y, x));
+    };
+    return piece;
+  };
+  Patch middle;
+  middle.area = band - below;
+  middle.aspect = band_aspect;
+  middle.map = [=](double a, double b) {
+    return point(height(lerp(below, band, a)), lerp(0, 2 * pi, b));
+  };
+  return {cap(false), middle, cap(true)};
+}
+
 /// The plane through `point` with unit `normal`: where the ray meets it after t_min.
 std::optional<double> plane_crossing(const Ray& ray, const Vector_3& point, const Vector_3& normal,
                                      double t_min)
@@ -173,11 +215,19 @@ Patch cylinder_patch(const Vector_3& center, const Vector_3& axis, double radius
 
 Patch disc_patch(double radius)
 {
-  return mapped_patch(pi * radius * radius, 2 * pi * 0.7, [=](double a, double b) {
+  Patch patch = mapped_patch(pi * radius * radius, 2 * pi * 0.7, [=](double a, double b) {
     const double rho = radius * std::sqrt(a);
     const double angle = lerp(0, 2 * pi, b);
     return Sample{{rho * std::cos(angle), rho * std::sin(angle), 0}, {0, 0, -1}};
   });
+  Patch piece;
+  piece.area = patch.area;
+  piece.map = [=](double a, double b) {
+    const auto [x, y] = concentric_disc(a, b);
+    return Sample{{radius * x, radius * y, 0}, {0, 0, -1}};
+  };
+  patch.grid_pieces = {piece};
+  return patch;
 }
 
 Patch annulus_patch(const Pose& pose, double inner, double outer)
@@ -193,13 +243,21 @@ Patch annulus_patch(const Pose& pose, double inner, double outer)
 
 Patch sphere_patch()
 {
-  return mapped_patch(4 * pi, pi, [](double a, double b) {
-    const double z = lerp(-1, 1, a);
-    const double angle = lerp(0, 2 * pi, b);
+  const auto point = [](double z, double angle) {
     const double rho = std::sqrt(std::max(0.0, 1 - z * z));
     const Vector_3 p{rho * std::cos(angle), rho * std::sin(angle), z};
     return Sample{p, p};
-  });
+  };
+  Patch patch = mapped_patch(
+      4 * pi, pi, [=](double a, double b) { return point(lerp(-1, 1, a), lerp(0, 2 * pi, b)); });
+  // Caps beyond 40 degrees from the equator (Lambert's azimuthal map, cells within 10 % of
+  // square); the band's meridian is 80 degrees long.
+  const double edge = std::sin(degrees(40));
+  patch.grid_pieces = revolution_grid_pieces(
+      point, [](double z) { return 2 * pi * (z + 1); },
+      [](double area) { return area / (2 * pi) - 1; }, -edge, edge, 1,
+      2 * pi * std::cos(degrees(20)) / degrees(80));
+  return patch;
 }
 
 Patch torus_patch(const Vector_3& center, const Vector_3& axis, double major, double minor)
@@ -304,20 +362,31 @@ Patch spheroid_patch(const Pose& pose, double equatorial, double polar)
     return (z * root + arc) / 2;
   };
   const double half = integral(polar);
+  const auto area_below = [=](double z) { return 2 * pi * equatorial * (integral(z) + half); };
+  const auto height = [=](double area) {
+    return invert_increasing(
+        [&](double z) { return area_below(z); },
+        [=](double z) { return 2 * pi * equatorial * std::sqrt(std::max(0.0, 1 - k * z * z)); },
+        area, -polar, polar);
+  };
+  const auto point = [=](double z, double angle) {
+    const double rho = equatorial * std::sqrt(std::max(0.0, 1 - z * z / (polar * polar)));
+    const Vector_3 local{rho * std::cos(angle), rho * std::sin(angle), z};
+    const Vector_3 gradient{local[0] / (equatorial * equatorial),
+                            local[1] / (equatorial * equatorial), z / (polar * polar)};
+    return Sample{pose.point(local), pose.direction(normalized(gradient))};
+  };
   const double meridian = pi * std::sqrt((equatorial * equatorial + polar * polar) / 2);
-  return mapped_patch(
-      4 * pi * equatorial * half, 2 * pi * equatorial / meridian, [=](double a, double b) {
-        const double z =
-            invert_increasing([&](double x) { return integral(x); },
-                              [k](double x) { return std::sqrt(std::max(0.0, 1 - k * x * x)); },
-                              lerp(-half, half, a), -polar, polar);
-        const double rho = equatorial * std::sqrt(std::max(0.0, 1 - z * z / (polar * polar)));
-        const double angle = lerp(0, 2 * pi, b);
-        const Vector_3 local{rho * std::cos(angle), rho * std::sin(angle), z};
-        const Vector_3 gradient{local[0] / (equatorial * equatorial),
-                                local[1] / (equatorial * equatorial), z / (polar * polar)};
-        return Sample{pose.point(local), pose.direction(normalized(gradient))};
+  Patch patch =
+      mapped_patch(area_below(polar), 2 * pi * equatorial / meridian, [=](double a, double b) {
+        return point(height(lerp(0, area_below(polar), a)), lerp(0, 2 * pi, b));
       });
+  // Caps beyond 0.6 of the polar semi-axis, where the parallels shrink.
+  const double edge = 0.6 * polar;
+  const double band_radius = equatorial * std::sqrt(1 - 0.3 * 0.3);
+  patch.grid_pieces = revolution_grid_pieces(point, area_below, height, -edge, edge, polar,
+                                             2 * pi * band_radius / (0.45 * meridian));
+  return patch;
 }
 
 } // namespace holes3d::tools::scenes

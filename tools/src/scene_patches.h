@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <vector>
 
 namespace holes3d::tools::scenes {
 
@@ -48,6 +49,10 @@ struct Patch
   /// A uniform random sample: map of two uniforms in turn (the torus keeps its older rejection
   /// draw, so that its scenes keep their bytes).
   std::function<Sample(Random&)> draw;
+  /// Grid sampling: pieces whose maps have no singular point, in place of `map` where it has
+  /// one (the poles of a sphere, the centre of a disc: cells there would be slivers); empty:
+  /// `map` itself.
+  std::vector<Patch> grid_pieces;
   /// The ray's first point on the patch after t_min where `exists` holds (called with the
   /// sample's patch set to `index`); empty function for patches no sensor looks at.
   std::function<std::optional<Ray_hit>(const Ray& ray, double t_min, std::size_t index,

@@ -78,27 +78,30 @@ Sampled_surface grid_samples(const Scene_plan& plan, std::size_t points, Random&
     Sampled_surface result;
     for (std::size_t p = 0; p < plan.patches.size(); ++p) {
       const Patch& patch = plan.patches[p];
-      const double width = std::sqrt(patch.area / patch.aspect);
-      const double height = std::sqrt(patch.area * patch.aspect);
-      const auto na = static_cast<std::int64_t>(std::ceil(width / step));
-      const auto nb = static_cast<std::int64_t>(std::ceil(height / step));
-      for (std::int64_t i = 0; i < na; ++i)
-        for (std::int64_t j = 0; j < nb; ++j) {
-          const auto at = [&](std::int64_t cell, double length) {
-            return (static_cast<double>(cell) + 0.5 + grid_jitter * (random.uniform() - 0.5)) *
-                   step / length;
-          };
-          const double a = at(i, width);
-          const double b = at(j, height);
-          if (a >= 1 || b >= 1)
-            continue;
-          Sample sample = patch.map(a, b);
-          sample.patch = p;
-          if (plan.keep(sample)) {
-            result.samples.push_back(sample);
-            result.area += step * step;
+      for (const Patch& piece :
+           patch.grid_pieces.empty() ? std::vector<Patch>{patch} : patch.grid_pieces) {
+        const double width = std::sqrt(piece.area / piece.aspect);
+        const double height = std::sqrt(piece.area * piece.aspect);
+        const auto na = static_cast<std::int64_t>(std::ceil(width / step));
+        const auto nb = static_cast<std::int64_t>(std::ceil(height / step));
+        for (std::int64_t i = 0; i < na; ++i)
+          for (std::int64_t j = 0; j < nb; ++j) {
+            const auto at = [&](std::int64_t cell, double length) {
+              return (static_cast<double>(cell) + 0.5 + grid_jitter * (random.uniform() - 0.5)) *
+                     step / length;
+            };
+            const double a = at(i, width);
+            const double b = at(j, height);
+            if (a >= 1 || b >= 1)
+              continue;
+            Sample sample = piece.map(a, b);
+            sample.patch = p;
+            if (plan.keep(sample)) {
+              result.samples.push_back(sample);
+              result.area += step * step;
+            }
           }
-        }
+      }
     }
     return result;
   };

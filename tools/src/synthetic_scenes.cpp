@@ -286,6 +286,8 @@ Scene generate_scene(Scene_kind kind, const Scene_options& given)
   for (std::size_t i = 0; i < n; ++i)
     clean[i] = samples[i].position;
   scene.rim_band_in_rays = static_cast<bool>(sampled.sensor_grid);
+  if (scene.rim_band_in_rays)
+    scene.rim_band = 1;
   std::vector<Point_coordinates> curves;
   for (Hole_plan& hole : plan.holes) {
     hole.hole.curve = hole.curve(scene.spacing / 10);

@@ -162,8 +162,9 @@ struct Scene
   /// point to its nearest other point.
   double spacing = 0;
   double spacing_median_nn = 0;
-  /// Rim points lie within rim_band x spacing of the true rim curve; for scan lines within
-  /// rim_band rays of it, measured in the sensor's grid of rays (the local spacing).
+  /// Rim points lie within rim_band x spacing of the true rim curve (1.5); for scan lines
+  /// within rim_band = 1 ray of it, measured in the sensor's grid of rays: the border pixels of
+  /// the range image (at a grazing border the rows lie many spacings apart on the surface).
   double rim_band = 1.5;
   bool rim_band_in_rays = false;
   /// Grid sampling: the jitter, as a fraction of a cell; scan lines: the spacing of the lines
