@@ -114,6 +114,10 @@ std::vector<Variant> variants(std::size_t points, double noise, std::uint64_t se
        with(std::max<std::size_t>(points, 10000), noise, seed),
        "spheroid_holes",
        {30, 0, 0}},
+      {K::blob_holes,
+       with(std::max<std::size_t>(points, 15000), noise, seed),
+       "blob_holes",
+       {30, 0, 0}},
       {K::thick_pipe, o(), "thick_pipe", {0, 1, 0}},
       {K::plate_drilled_scan,
        o([](Scene_options& s) {
@@ -359,11 +363,25 @@ TEST_CASE("generate_scene: rims, labels and normals agree with the cloud", "[gen
         REQUIRE(distance_to_curve(placed[id], curve) <= band + slack);
       }
     }
-    // Conversely, every point well inside a band is on a rim (its nearest).
-    for (const Point_coordinates& curve : curves)
-      for (std::size_t i = 0; i < n; ++i)
-        if (distance_to_curve(placed[i], curve) < band - slack)
+    // Conversely, every point well inside a band is on a rim (its nearest); points outside the
+    // curve's bounding box grown by the band are not.
+    for (const Point_coordinates& curve : curves) {
+      if (curve.empty())
+        continue;
+      Vector low = curve.front(), high = curve.front();
+      for (const Vector& c : curve)
+        for (int k = 0; k < 3; ++k) {
+          low[k] = std::min(low[k], c[k] - band);
+          high[k] = std::max(high[k], c[k] + band);
+        }
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vector& p = placed[i];
+        const bool inside = p[0] >= low[0] && p[0] <= high[0] && p[1] >= low[1] &&
+                            p[1] <= high[1] && p[2] >= low[2] && p[2] <= high[2];
+        if (inside && distance_to_curve(p, curve) < band - slack)
           REQUIRE(rims_of[i] == 1);
+      }
+    }
     CHECK(counts == variant.counts);
     CHECK(scene.boundary_labels == expected_labels);
     CHECK(*std::max_element(rims_of.begin(), rims_of.end()) <= 1);
@@ -381,7 +399,14 @@ TEST_CASE("generate_scene: the true rim curves run along the border of the cloud
       continue; // the curves do not depend on the sampling
     INFO(variant.name);
     const Scene scene = generate_scene(variant.kind, variant.options);
-    const double radius = 2.5 * scene.spacing;
+    const double radius = 2.5 * scene.spacing, reach = 3 * scene.spacing;
+    // The points sorted by x: those within `reach` of a sample lie in a slab of the order.
+    std::vector<std::size_t> by_x(scene.points.size());
+    for (std::size_t i = 0; i < by_x.size(); ++i)
+      by_x[i] = i;
+    std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) {
+      return scene.points[a][0] < scene.points[b][0];
+    });
     for (const Scene_hole& hole : scene.holes) {
       if (hole.rim_role != Rim_role::boundary)
         continue;
@@ -390,18 +415,21 @@ TEST_CASE("generate_scene: the true rim curves run along the border of the cloud
       const std::size_t stride = std::max<std::size_t>(1, hole.curve.size() / 60);
       for (std::size_t c = 0; c < hole.curve.size(); c += stride, ++checked) {
         const Vector& q = hole.curve[c];
-        std::size_t nearest = 0;
+        std::size_t nearest = by_x.front();
         std::vector<Vector> near;
-        for (std::size_t i = 0; i < scene.points.size(); ++i) {
-          const double d = distance(scene.points[i], q);
+        const auto first =
+            std::lower_bound(by_x.begin(), by_x.end(), q[0] - reach,
+                             [&](std::size_t i, double x) { return scene.points[i][0] < x; });
+        for (auto it = first; it != by_x.end() && scene.points[*it][0] <= q[0] + reach; ++it) {
+          const double d = distance(scene.points[*it], q);
           if (d < distance(scene.points[nearest], q))
-            nearest = i;
+            nearest = *it;
           if (d < radius)
-            near.push_back(minus(scene.points[i], q));
+            near.push_back(minus(scene.points[*it], q));
         }
         // Random sampling leaves a gap of 3 spacings at a straight border with probability
         // e^-14, at a right-angled corner of the surface e^-7.
-        far += distance(scene.points[nearest], q) > 3 * scene.spacing;
+        far += distance(scene.points[nearest], q) > reach;
         const Vector n = scene.normals[nearest];
         const Vector e1 = unit(cross(n, std::abs(n[0]) < 0.9 ? Vector{1, 0, 0} : Vector{0, 1, 0}));
         const Vector e2 = cross(n, e1);
@@ -539,13 +567,18 @@ TEST_CASE("generate_scene: a bent pipe's ends are the bend apart", "[generate]")
   }
 }
 
-TEST_CASE("generate_scene: the spheroid's holes are apart and 3 to 8 spacings wide", "[generate]")
+TEST_CASE("generate_scene: a closed surface's holes are apart and 3 to 8 spacings wide",
+          "[generate]")
 {
-  for (std::size_t holes : {1, 20, 40}) {
-    INFO(holes << " holes");
+  for (const auto& [kind, holes] :
+       std::vector<std::pair<Scene_kind, std::size_t>>{{Scene_kind::spheroid_holes, 1},
+                                                       {Scene_kind::spheroid_holes, 20},
+                                                       {Scene_kind::spheroid_holes, 40},
+                                                       {Scene_kind::blob_holes, 30}}) {
+    INFO(to_string(kind) << ", " << holes << " holes");
     Scene_options options = with(15000, 0.1, holes);
     options.holes = holes;
-    const Scene scene = generate_scene(Scene_kind::spheroid_holes, options);
+    const Scene scene = generate_scene(kind, options);
     REQUIRE(scene.holes.size() == holes);
     // The nominal spacing before the holes were cut: sqrt(area / points), slightly above the
     // spacing of the cut surface.
@@ -679,6 +712,8 @@ TEST_CASE("generate_scene: bad options are refused, naming the option", "[genera
   refused(
       K::torus_full, [](Scene_options& o) { o.holes = 3; }, "holes");
   refused(
+      K::blob_holes, [](Scene_options& o) { o.sampling = Scene_sampling::grid; }, "sampling");
+  refused(
       K::spheroid_holes, [](Scene_options& o) { o.holes = 0; }, "holes");
   refused(
       K::spheroid_holes, [](Scene_options& o) { o.holes = 61; }, "holes");
@@ -713,6 +748,6 @@ TEST_CASE("scene_kinds: names are distinct and default sizes are accepted", "[ge
     CHECK_NOTHROW(check_scene_options(kind, default_scene_options(kind)));
   }
   CHECK(names.size() == scene_kinds().size());
-  CHECK(names.size() == 11);
+  CHECK(names.size() == 12);
   CHECK(generate_scene(Scene_kind::pipe).points.size() == default_scene_points(Scene_kind::pipe));
 }

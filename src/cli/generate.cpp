@@ -292,8 +292,9 @@ CLI::App* add_generate_command(CLI::App& app, Generate_arguments& arguments)
       ->type_name("DEG");
   command
       ->add_option("--holes", arguments.holes,
-                   "spheroid_holes: holes, 1 to 60 (default 30); plate_drilled_scan: small "
-                   "missing-data holes on the top, 0 to 40 (default 0)")
+                   "spheroid_holes, blob_holes: holes, 1 to 60 (default 30); "
+                   "plate_drilled_scan: small missing-data holes on the top, 0 to 40 (default "
+                   "0)")
       ->type_name("N");
   command
       ->add_option("-o,--out", arguments.out,

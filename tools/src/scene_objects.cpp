@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -146,38 +147,36 @@ Scene_plan bent_pipe(const Scene_options& options)
   return plan;
 }
 
-Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Random& random)
-{
-  const double equatorial = 0.75, polar = 1.1;
-  const Pose pose = pose_along(normalized({0.2, -0.5, 0.84}), {0.1, -0.2, 0.3});
-  Patch surface = spheroid_patch(pose, equatorial, polar);
-  const double spacing = std::sqrt(surface.area / static_cast<double>(points));
-  // Holes up to 8 spacings wide stay small against the least radius of curvature (e^2 / p).
-  const double largest = 8 * spacing;
-  if (largest > 0.5 * equatorial * equatorial / polar)
-    throw std::invalid_argument(
-        "points: spheroid_holes needs at least " +
-        std::to_string(static_cast<std::size_t>(
-            std::ceil(surface.area * std::pow(8 / (0.5 * equatorial * equatorial / polar), 2)))) +
-        " points (its holes are 3 to 8 spacings wide)");
+namespace {
 
+/// `surface` (one closed patch; `inside` negative within it) with `count` circular holes of
+/// radii 3 to 8 x sqrt(area / points), centres uniform on it, rim to rim at least 6 of those
+/// spacings apart; each hole removes the surface within its radius of the normal line through
+/// its centre, on the near side. The largest must stay below `largest_radius` (a fraction of the
+/// least radius of curvature, so that each cut is one disc).
+Scene_plan closed_surface_with_holes(Patch surface,
+                                     const std::function<double(const Vector_3&)>& inside,
+                                     double largest_radius, const std::string& kind,
+                                     std::size_t count, std::size_t points, Random& random)
+{
+  const double spacing = std::sqrt(surface.area / static_cast<double>(points));
+  if (8 * spacing > largest_radius)
+    throw std::invalid_argument("points: " + kind + " needs at least " +
+                                std::to_string(static_cast<std::size_t>(
+                                    std::ceil(surface.area * std::pow(8 / largest_radius, 2)))) +
+                                " points (its holes are 3 to 8 spacings wide)");
   struct Cut
   {
     Vector_3 center, axis;
     double radius;
   };
-  // Centres uniform on the surface, rim to rim at least 6 spacings apart.
-  const std::size_t count = *options.holes;
   std::vector<Cut> cuts;
   for (std::size_t attempt = 0; cuts.size() < count; ++attempt) {
     if (attempt == 1000 * count)
-      throw std::invalid_argument("holes: " + std::to_string(count) +
-                                  " holes do not fit on the spheroid at this spacing; use fewer "
-                                  "holes or more points");
+      throw std::invalid_argument("holes: " + std::to_string(count) + " holes do not fit on " +
+                                  kind + " at this spacing; use fewer holes or more points");
     const double radius = random.uniform(3, 8) * spacing;
-    const double a = random.uniform();
-    const double b = random.uniform();
-    const Sample at = surface.map(a, b);
+    const Sample at = surface.draw(random);
     const bool apart = std::all_of(cuts.begin(), cuts.end(), [&](const Cut& other) {
       return std::sqrt(squared_distance(at.position, other.center)) >=
              radius + other.radius + 6 * spacing;
@@ -187,14 +186,8 @@ Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Rand
   }
 
   Scene_plan plan;
-  plan.note = "closed spheroid (semi-axes 0.75, 0.75, 1.1) in a general pose with " +
-              std::to_string(count) +
-              " circular missing-data holes (radii 3 to 8 x sqrt(area / points), cut along "
-              "the normal at their centres)";
   plan.posed = true;
   plan.patches.push_back(std::move(surface));
-  // A hole removes the surface within its radius of the normal line through its centre, on
-  // the near side.
   plan.keep = [cuts](const Sample& s) {
     for (const Cut& cut : cuts) {
       const Vector_3 d = s.position - cut.center;
@@ -206,24 +199,43 @@ Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Rand
   };
   for (const Cut& cut : cuts) {
     Hole_plan hole = circle_hole(Loop_type::surface, "circle", cut.center, cut.axis, cut.radius);
-    // The rim: where the cylinder about the normal line meets the spheroid (a quadratic along
-    // the line's parallels, the root nearest the tangent plane).
+    // The rim: where the cylinder about the normal line meets the surface, on each of the
+    // cylinder's lines the crossing nearest the tangent plane (bracketed, then regula falsi
+    // with the Illinois step).
     hole.curve = [=](double step) {
-      const Vector_3 c = pose.local_point(cut.center), n = pose.local_direction(cut.axis);
-      const auto [e1, e2] = frame(n);
-      const Vector_3 scale{1 / (equatorial * equatorial), 1 / (equatorial * equatorial),
-                           1 / (polar * polar)};
-      const auto form = [&](const Vector_3& u, const Vector_3& v) {
-        return u[0] * v[0] * scale[0] + u[1] * v[1] * scale[1] + u[2] * v[2] * scale[2];
-      };
+      const auto [e1, e2] = frame(cut.axis);
       Point_coordinates curve = parametric_curve(
           [&](double angle) {
-            const Vector_3 q =
-                c + (cut.radius * std::cos(angle)) * e1 + (cut.radius * std::sin(angle)) * e2;
-            const double A = form(n, n), B = form(q, n), C = form(q, q) - 1;
-            const double root = std::sqrt(std::max(0.0, B * B - A * C));
-            const double near = std::abs(-B + root) < std::abs(-B - root) ? -B + root : -B - root;
-            return pose.point(q + (near / A) * n);
+            const Vector_3 q = cut.center + (cut.radius * std::cos(angle)) * e1 +
+                               (cut.radius * std::sin(angle)) * e2;
+            const auto value = [&](double s) { return inside(q + s * cut.axis); };
+            const double start = value(0), reach = cut.radius / 50;
+            double low = 0, high = 0;
+            for (int k = 1; k <= 100 && high == 0; ++k)
+              for (double sign : {-1.0, 1.0})
+                if (high == 0 && (value(sign * k * reach) < 0) != (start < 0)) {
+                  low = sign * (k - 1) * reach;
+                  high = sign * k * reach;
+                }
+            if (high == 0)
+              throw std::logic_error("closed_surface_with_holes: a rim line misses the surface");
+            double f_low = value(low), f_high = value(high), root = low;
+            for (int i = 0, kept = 0; i < 100; ++i) {
+              root = (low * f_high - high * f_low) / (f_high - f_low);
+              const double f = value(root);
+              if (std::abs(f) < 1e-13)
+                break;
+              if ((f < 0) == (f_low < 0)) {
+                low = root, f_low = f;
+                f_high /= kept == 1 ? 2 : 1; // the other end stayed twice: halve its weight
+                kept = 1;
+              } else {
+                high = root, f_high = f;
+                f_low /= kept == -1 ? 2 : 1;
+                kept = -1;
+              }
+            }
+            return q + root * cut.axis;
           },
           0, 2 * pi, step);
       curve.pop_back(); // the closing point repeats the first
@@ -231,6 +243,46 @@ Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Rand
     };
     plan.holes.push_back(std::move(hole));
   }
+  return plan;
+}
+
+} // namespace
+
+Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Random& random)
+{
+  const double equatorial = 0.75, polar = 1.1;
+  const Pose pose = pose_along(normalized({0.2, -0.5, 0.84}), {0.1, -0.2, 0.3});
+  const auto inside = [=](const Vector_3& p) {
+    const Vector_3 q = pose.local_point(p);
+    return (q[0] * q[0] + q[1] * q[1]) / (equatorial * equatorial) + q[2] * q[2] / (polar * polar) -
+           1;
+  };
+  // Half the least radius of curvature, e^2 / p.
+  Scene_plan plan = closed_surface_with_holes(spheroid_patch(pose, equatorial, polar), inside,
+                                              0.5 * equatorial * equatorial / polar,
+                                              "spheroid_holes", *options.holes, points, random);
+  plan.note = "closed spheroid (semi-axes 0.75, 0.75, 1.1) in a general pose with " +
+              std::to_string(*options.holes) +
+              " circular missing-data holes (radii 3 to 8 x sqrt(area / points), cut along "
+              "the normal at their centres)";
+  return plan;
+}
+
+Scene_plan blob_holes(const Scene_options& options, std::size_t points, Random& random)
+{
+  const Pose pose = pose_along(normalized({-0.3, 0.6, 0.74}), {-0.1, 0.25, 0.05});
+  const auto inside = [=](const Vector_3& p) {
+    const Vector_3 q = pose.local_point(p);
+    const double length = std::sqrt(dot(q, q));
+    return length - blob_radius((1 / length) * q);
+  };
+  Scene_plan plan = closed_surface_with_holes(blob_patch(pose), inside, 0.25, "blob_holes",
+                                              *options.holes, points, random);
+  plan.note = "closed non-convex blob (a peanut 2.8 long, waist 1.2 wide, with bumps) in a "
+              "general pose with " +
+              std::to_string(*options.holes) +
+              " circular missing-data holes (radii 3 to 8 x sqrt(area / points), cut along "
+              "the normal at their centres)";
   return plan;
 }
 

@@ -389,4 +389,52 @@ Patch spheroid_patch(const Pose& pose, double equatorial, double polar)
   return patch;
 }
 
+double blob_radius(const Vector_3& u)
+{
+  return 1 + 0.4 * (2 * u[2] * u[2] - 1) + 0.15 * std::sin(3 * u[0] + 1) * std::cos(2 * u[1]);
+}
+
+Patch blob_patch(const Pose& pose)
+{
+  // At direction u: the point R(u) u, its normal R u - g and its area over the unit sphere's
+  // R sqrt(R^2 + |g|^2), g the tangential part of R's gradient.
+  const auto at = [pose](const Vector_3& u, double& area_factor) {
+    const double r = blob_radius(u);
+    const Vector_3 gradient{0.45 * std::cos(3 * u[0] + 1) * std::cos(2 * u[1]),
+                            -0.3 * std::sin(3 * u[0] + 1) * std::sin(2 * u[1]), 1.6 * u[2]};
+    const Vector_3 tangential = gradient - dot(gradient, u) * u;
+    area_factor = r * std::sqrt(r * r + dot(tangential, tangential));
+    return Sample{pose.point(r * u), pose.direction(normalized(r * u - tangential))};
+  };
+  const auto direction = [](double a, double b) {
+    const double z = lerp(-1, 1, a), angle = lerp(0, 2 * pi, b);
+    const double rho = std::sqrt(std::max(0.0, 1 - z * z));
+    return Vector_3{rho * std::cos(angle), rho * std::sin(angle), z};
+  };
+  // The area and the largest area factor, on a Fibonacci lattice of the sphere (the factor is
+  // smooth: its maximum is within a fraction of a percent of the lattice's).
+  constexpr int lattice = 20000;
+  double sum = 0, largest = 0;
+  for (int i = 0; i < lattice; ++i) {
+    double factor = 0;
+    at(direction((i + 0.5) / lattice, std::fmod(i * 0.6180339887498949, 1.0)), factor);
+    sum += factor;
+    largest = std::max(largest, factor);
+  }
+  Patch patch;
+  patch.area = 4 * pi * sum / lattice;
+  const double bound = 1.05 * largest;
+  patch.draw = [=](Random& random) {
+    for (;;) {
+      const double a = random.uniform();
+      const double b = random.uniform();
+      double factor = 0;
+      const Sample sample = at(direction(a, b), factor);
+      if (random.uniform() * bound < factor)
+        return sample;
+    }
+  };
+  return patch;
+}
+
 } // namespace holes3d::tools::scenes

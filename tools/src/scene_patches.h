@@ -99,6 +99,12 @@ Vector_3 tube_tangent(double curvature, double s);
 /// in `pose`'s frame.
 Patch spheroid_patch(const Pose& pose, double equatorial, double polar);
 
+/// A closed, non-convex blob in `pose`'s frame: the star-shaped surface at distance
+/// blob_radius(u) from the origin in each direction u, a peanut (waist 0.6, ends 1.4) with
+/// bumps. Uniform draws by rejection; no area-preserving map (no grid sampling).
+Patch blob_patch(const Pose& pose);
+double blob_radius(const Vector_3& direction);
+
 } // namespace holes3d::tools::scenes
 
 #endif // HOLES3D_TOOLS_SCENE_PATCHES_H

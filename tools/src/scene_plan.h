@@ -88,6 +88,7 @@ Scene_plan pipe();
 Scene_plan mug();
 Scene_plan bent_pipe(const Scene_options& options);
 Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Random& random);
+Scene_plan blob_holes(const Scene_options& options, std::size_t points, Random& random);
 Scene_plan thick_pipe(const Scene_options& options);
 
 } // namespace holes3d::tools::scenes

@@ -41,6 +41,8 @@ Scene_plan plan_of(Scene_kind kind, const Scene_options& options, Random& random
     return bent_pipe(options);
   case Scene_kind::spheroid_holes:
     return spheroid_holes(options, options.points, random);
+  case Scene_kind::blob_holes:
+    return blob_holes(options, options.points, random);
   case Scene_kind::thick_pipe:
     return thick_pipe(options);
   }
@@ -118,6 +120,8 @@ const char* to_string(Scene_kind kind)
     return "bent_pipe";
   case Scene_kind::spheroid_holes:
     return "spheroid_holes";
+  case Scene_kind::blob_holes:
+    return "blob_holes";
   case Scene_kind::thick_pipe:
     return "thick_pipe";
   }
@@ -136,6 +140,7 @@ const std::vector<Scene_kind>& scene_kinds()
                                                 Scene_kind::mug,
                                                 Scene_kind::bent_pipe,
                                                 Scene_kind::spheroid_holes,
+                                                Scene_kind::blob_holes,
                                                 Scene_kind::thick_pipe};
   return kinds;
 }
@@ -178,6 +183,8 @@ std::size_t default_scene_points(Scene_kind kind)
     return 16000;
   case Scene_kind::spheroid_holes:
     return 20000;
+  case Scene_kind::blob_holes:
+    return 25000;
   default:
     return 12000;
   }
@@ -203,6 +210,7 @@ Scene_options default_scene_options(Scene_kind kind)
     options.bend = 120;
     break;
   case Scene_kind::spheroid_holes:
+  case Scene_kind::blob_holes:
     options.holes = 30;
     break;
   case Scene_kind::thick_pipe:
@@ -225,6 +233,9 @@ void check_scene_options(Scene_kind kind, const Scene_options& options)
   const std::string scans = "the scans (plate_drilled_scan, torus_scan)";
   check_applies("sampling", options.sampling == Scene_sampling::scanlines, is_scan(kind), scans,
                 "scanlines");
+  if (kind == Scene_kind::blob_holes && options.sampling == Scene_sampling::grid)
+    throw std::invalid_argument("sampling: grid does not apply to blob_holes (its surface has "
+                                "no area-preserving map)");
   check_applies("view-angle", options.view_angle.has_value(), is_scan(kind), scans);
   check_applies("perspective", options.perspective.has_value(), is_scan(kind), scans);
   if (options.view_angle)
@@ -243,13 +254,13 @@ void check_scene_options(Scene_kind kind, const Scene_options& options)
   check_applies("bend", options.bend.has_value(), kind == Scene_kind::bent_pipe, "bent_pipe");
   if (options.bend)
     check_range("bend", *options.bend, 0, 180, "degrees", name);
+  const bool closed = kind == Scene_kind::spheroid_holes || kind == Scene_kind::blob_holes;
   check_applies("holes", options.holes.has_value(),
-                kind == Scene_kind::spheroid_holes || kind == Scene_kind::plate_drilled_scan,
-                "spheroid_holes and plate_drilled_scan");
+                closed || kind == Scene_kind::plate_drilled_scan,
+                "spheroid_holes, blob_holes and plate_drilled_scan");
   if (options.holes)
-    check_range("holes", static_cast<double>(*options.holes),
-                kind == Scene_kind::spheroid_holes ? 1 : 0,
-                kind == Scene_kind::spheroid_holes ? 60 : 40, "", name);
+    check_range("holes", static_cast<double>(*options.holes), closed ? 1 : 0, closed ? 60 : 40, "",
+                name);
 }
 
 Scene generate_scene(Scene_kind kind, const Scene_options& given)

@@ -43,6 +43,9 @@ enum class Scene_kind {
   /// A closed spheroid (semi-axes 0.75, 0.75, 1.1) in a general pose with many small circular
   /// missing-data holes (radii 3 to 8 spacings).
   spheroid_holes,
+  /// A closed non-convex blob (a peanut 2.8 long with bumps) in a general pose with many small
+  /// circular missing-data holes (radii 3 to 8 spacings); uniform sampling only.
+  blob_holes,
   /// A fully sampled thick-walled pipe (outer radius 0.4, length 1.2) in a general pose: the bore
   /// has crease rims only.
   thick_pipe
@@ -104,8 +107,8 @@ struct Scene_options
   std::optional<double> thickness;
   /// bent_pipe: the angle between the two end axes, in degrees.
   std::optional<double> bend;
-  /// spheroid_holes: the number of holes; plate_drilled_scan: small missing-data holes on the
-  /// top (radii 1.5 to 3 spacings) besides the drilled one and the large dropout.
+  /// spheroid_holes, blob_holes: the number of holes; plate_drilled_scan: small missing-data
+  /// holes on the top (radii 1.5 to 3 spacings) besides the drilled one and the large dropout.
   std::optional<std::size_t> holes;
 };
 
