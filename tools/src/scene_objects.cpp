@@ -152,8 +152,9 @@ namespace {
 /// `surface` (one closed patch; `inside` negative within it) with `count` circular holes of
 /// radii 3 to 8 x sqrt(area / points), centres uniform on it, rim to rim at least 6 of those
 /// spacings apart; each hole removes the surface within its radius of the normal line through
-/// its centre, on the near side. The largest must stay below `largest_radius` (a fraction of the
-/// least radius of curvature, so that each cut is one disc).
+/// its centre and of its centre along that line (no other part of the surface). The largest
+/// must stay below `largest_radius` (a fraction of the least radius of curvature, so that each
+/// cut is one disc).
 Scene_plan closed_surface_with_holes(Patch surface,
                                      const std::function<double(const Vector_3&)>& inside,
                                      double largest_radius, const std::string& kind,
@@ -192,7 +193,7 @@ Scene_plan closed_surface_with_holes(Patch surface,
     for (const Cut& cut : cuts) {
       const Vector_3 d = s.position - cut.center;
       const double along = dot(d, cut.axis);
-      if (along > -cut.radius && dot(d, d) - along * along < cut.radius * cut.radius)
+      if (std::abs(along) < cut.radius && dot(d, d) - along * along < cut.radius * cut.radius)
         return false;
     }
     return true;
@@ -211,7 +212,7 @@ Scene_plan closed_surface_with_holes(Patch surface,
             const auto value = [&](double s) { return inside(q + s * cut.axis); };
             const double start = value(0), reach = cut.radius / 50;
             double low = 0, high = 0;
-            for (int k = 1; k <= 100 && high == 0; ++k)
+            for (int k = 1; k <= 50 && high == 0; ++k) // within the cut
               for (double sign : {-1.0, 1.0})
                 if (high == 0 && (value(sign * k * reach) < 0) != (start < 0)) {
                   low = sign * (k - 1) * reach;
@@ -248,7 +249,7 @@ Scene_plan closed_surface_with_holes(Patch surface,
 
 } // namespace
 
-Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Random& random)
+Scene_plan spheroid_holes(const Scene_options& options, Random& random)
 {
   const double equatorial = 0.75, polar = 1.1;
   const Pose pose = pose_along(normalized({0.2, -0.5, 0.84}), {0.1, -0.2, 0.3});
@@ -258,9 +259,9 @@ Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Rand
            1;
   };
   // Half the least radius of curvature, e^2 / p.
-  Scene_plan plan = closed_surface_with_holes(spheroid_patch(pose, equatorial, polar), inside,
-                                              0.5 * equatorial * equatorial / polar,
-                                              "spheroid_holes", *options.holes, points, random);
+  Scene_plan plan = closed_surface_with_holes(
+      spheroid_patch(pose, equatorial, polar), inside, 0.5 * equatorial * equatorial / polar,
+      "spheroid_holes", *options.holes, options.points, random);
   plan.note = "closed spheroid (semi-axes 0.75, 0.75, 1.1) in a general pose with " +
               std::to_string(*options.holes) +
               " circular missing-data holes (radii 3 to 8 x sqrt(area / points), cut along "
@@ -268,7 +269,7 @@ Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Rand
   return plan;
 }
 
-Scene_plan blob_holes(const Scene_options& options, std::size_t points, Random& random)
+Scene_plan blob_holes(const Scene_options& options, Random& random)
 {
   const Pose pose = pose_along(normalized({-0.3, 0.6, 0.74}), {-0.1, 0.25, 0.05});
   const auto inside = [=](const Vector_3& p) {
@@ -277,7 +278,7 @@ Scene_plan blob_holes(const Scene_options& options, std::size_t points, Random& 
     return length - blob_radius((1 / length) * q);
   };
   Scene_plan plan = closed_surface_with_holes(blob_patch(pose), inside, 0.25, "blob_holes",
-                                              *options.holes, points, random);
+                                              *options.holes, options.points, random);
   plan.note = "closed non-convex blob (a peanut 2.8 long, waist 1.2 wide, with bumps) in a "
               "general pose with " +
               std::to_string(*options.holes) +

@@ -44,10 +44,10 @@ struct Patch
   /// Length of the square's b side over its a side, as lengths on the surface: the jittered
   /// grid makes cells of this shape, roughly square on the surface.
   double aspect = 1;
-  /// Area-preserving map of [0, 1)^2 onto the patch.
+  /// Area-preserving map of [0, 1)^2 onto the patch (empty for the blob).
   std::function<Sample(double a, double b)> map;
   /// A uniform random sample: map of two uniforms in turn (the torus keeps its older rejection
-  /// draw, so that its scenes keep their bytes).
+  /// draw, so that its scenes keep their bytes; the blob, without a map, draws by rejection).
   std::function<Sample(Random&)> draw;
   /// Grid sampling: pieces whose maps have no singular point, in place of `map` where it has
   /// one (the poles of a sphere, the centre of a disc: cells there would be slivers); empty:

@@ -72,11 +72,12 @@ Hole_plan axis_only_hole(std::string shape, const Vector_3& center, const Vector
 /// "%g" of a value, for notes.
 std::string number_text(double value);
 
-// The plans of the kinds take the options with the kind's defaults filled in; the holes of
-// plate_drilled_scan and spheroid_holes are sized by sqrt(area / points) and placed at random.
+// The plans of the kinds take the options with the kind's defaults filled in (points too); the
+// holes of plate_drilled_scan, spheroid_holes and blob_holes are sized by sqrt(area / points)
+// and placed at random.
 
 /// Plans of the scans and their fully sampled variants (scene_scans.cpp).
-Scene_plan plate_drilled_scan(const Scene_options& options, std::size_t points, Random& random);
+Scene_plan plate_drilled_scan(const Scene_options& options, Random& random);
 Scene_plan plate_drilled_full(const Scene_options& options);
 Scene_plan torus_scan(const Scene_options& options);
 Scene_plan torus_full();
@@ -87,8 +88,8 @@ Scene_plan sphere_caps();
 Scene_plan pipe();
 Scene_plan mug();
 Scene_plan bent_pipe(const Scene_options& options);
-Scene_plan spheroid_holes(const Scene_options& options, std::size_t points, Random& random);
-Scene_plan blob_holes(const Scene_options& options, std::size_t points, Random& random);
+Scene_plan spheroid_holes(const Scene_options& options, Random& random);
+Scene_plan blob_holes(const Scene_options& options, Random& random);
 Scene_plan thick_pipe(const Scene_options& options);
 
 } // namespace holes3d::tools::scenes

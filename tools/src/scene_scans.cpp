@@ -201,7 +201,7 @@ Scene_plan plate_drilled_full(const Scene_options& options)
   return plan;
 }
 
-Scene_plan plate_drilled_scan(const Scene_options& options, std::size_t points, Random& random)
+Scene_plan plate_drilled_scan(const Scene_options& options, Random& random)
 {
   const double thickness = *options.thickness;
   const double reach =
@@ -211,8 +211,8 @@ Scene_plan plate_drilled_scan(const Scene_options& options, std::size_t points, 
   const double top_area = (plate_x1 - plate_x0) * (plate_y1 - plate_y0);
   std::vector<Disc> dropouts = {{dropout_x, dropout_y, dropout_radius}};
   if (*options.holes > 0) {
-    const std::vector<Disc> small =
-        small_dropouts(*options.holes, std::sqrt(top_area / static_cast<double>(points)), random);
+    const std::vector<Disc> small = small_dropouts(
+        *options.holes, std::sqrt(top_area / static_cast<double>(options.points)), random);
     dropouts = {small.begin(), small.end()};
   }
 

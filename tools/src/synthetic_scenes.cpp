@@ -26,7 +26,7 @@ Scene_plan plan_of(Scene_kind kind, const Scene_options& options, Random& random
   case Scene_kind::sphere_caps:
     return sphere_caps();
   case Scene_kind::plate_drilled_scan:
-    return plate_drilled_scan(options, options.points, random);
+    return plate_drilled_scan(options, random);
   case Scene_kind::plate_drilled_full:
     return plate_drilled_full(options);
   case Scene_kind::torus_scan:
@@ -40,9 +40,9 @@ Scene_plan plan_of(Scene_kind kind, const Scene_options& options, Random& random
   case Scene_kind::bent_pipe:
     return bent_pipe(options);
   case Scene_kind::spheroid_holes:
-    return spheroid_holes(options, options.points, random);
+    return spheroid_holes(options, random);
   case Scene_kind::blob_holes:
-    return blob_holes(options, options.points, random);
+    return blob_holes(options, random);
   case Scene_kind::thick_pipe:
     return thick_pipe(options);
   }

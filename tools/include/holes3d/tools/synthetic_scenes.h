@@ -55,8 +55,8 @@ enum class Scene_kind {
 enum class Scene_sampling {
   /// Uniform random over the surface area.
   uniform,
-  /// One point per cell of a grid on each surface patch (cells of equal area), jittered by half
-  /// a cell.
+  /// One point per cell of a grid on each surface patch (cells of equal area), placed at random
+  /// in the middle half of its cell per direction.
   grid,
   /// Scans only: the first surface point on each ray of the sensor's grid of rays, spaced twice
   /// as far across the scan lines as along them; the density on the surface falls with the
@@ -77,7 +77,7 @@ const std::vector<Scene_sampling>& scene_samplings();
 /// Whether the kind is a one-sided scan (it has a sensor: view angle, perspective, scan lines).
 bool is_scan(Scene_kind kind);
 
-/// The point count of a kind when Scene_options::points is 0 (3000 to 16000).
+/// The point count of a kind when Scene_options::points is 0 (3000 to 25000).
 std::size_t default_scene_points(Scene_kind kind);
 
 /// Point counts generate_scene accepts.
@@ -90,7 +90,8 @@ constexpr double maximum_scene_noise = 1;
 /// only (check_scene_options says which).
 struct Scene_options
 {
-  /// Points in the cloud; 0: default_scene_points(kind).
+  /// Points in the cloud (grid and scan lines: within 1 %, their spacing is fitted to it); 0:
+  /// default_scene_points(kind).
   std::size_t points = 0;
   /// Gaussian noise, sigma as a fraction of the nominal spacing: along the true normal, or along
   /// the sensor ray for scan lines.
