@@ -3,11 +3,15 @@
 #include "cloud_input.h"
 #include "detect_outputs.h"
 #include "detect_report.h"
+#include "detect_view.h"
 #include "output_directory.h"
+#include "output_file.h"
+#include "result_view.h"
 #include "stages.h"
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
@@ -51,8 +55,11 @@ void run_detect(const Detect_options& options)
   if (options.out.empty() && !std::filesystem::is_regular_file(options.cloud))
     read_cloud(options.cloud);
   // Before any work: a run that cannot write its result fails at once.
-  Output_directory directory(
-      report.out, {boundary_file_name, loops_file_name, report_file_name, points_file_name});
+  Output_directory directory(report.out, {boundary_file_name, loops_file_name, report_file_name,
+                                          points_file_name, view_file_name});
+  std::optional<Output_file> svg_file;
+  if (!options.svg.empty())
+    svg_file.emplace(options.svg);
 
   stages.begin("read", "reading " + options.cloud);
   Point_cloud cloud = read_cloud_with_normals(options.cloud);
@@ -81,7 +88,13 @@ void run_detect(const Detect_options& options)
   directory.write(loops_file_name, loops_text(detection));
   directory.write(report_file_name, report_json(report, detection));
   directory.write(points_file_name, points_ply(points, detection));
+  const View_scene view = detect_view_scene(points, report, detection);
+  directory.write(view_file_name, view_html(view));
+  if (svg_file)
+    svg_file->write(view_svg(view));
   directory.publish();
+  if (svg_file)
+    svg_file->publish();
   stages.end();
   stages.finish();
 

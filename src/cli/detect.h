@@ -1,4 +1,4 @@
-// The detect command: hole boundaries of a cloud, written as four files into a directory.
+// The detect command: hole boundaries of a cloud, written as five files into a directory.
 #ifndef HOLES3D_CLI_DETECT_H
 #define HOLES3D_CLI_DETECT_H
 
@@ -22,6 +22,8 @@ struct Detect_options
   /// 0: all cores.
   std::size_t threads = 0;
   bool quiet = false;
+  /// Also write the picture of result_view.h as SVG to this file (empty: none).
+  std::string svg;
 };
 
 /// NAME.holes next to the cloud, NAME its file name without the extension.

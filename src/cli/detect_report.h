@@ -21,6 +21,7 @@ constexpr const char* boundary_file_name = "boundary.txt";
 constexpr const char* loops_file_name = "loops.txt";
 constexpr const char* report_file_name = "report.json";
 constexpr const char* points_file_name = "points.ply";
+constexpr const char* view_file_name = "view.html";
 
 struct Detect_report
 {

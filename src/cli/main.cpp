@@ -48,6 +48,7 @@ struct Raw_options
   std::string boundary;
   std::string surface_rule;
   std::string hole_plane;
+  std::string svg;
   bool estimate_normals = false;
   bool quiet = false;
 };
@@ -163,7 +164,7 @@ int main_checked(int argc, char** argv)
 
   CLI::App* detect = app.add_subcommand(
       "detect", "Hole boundaries: boundary points and one closed loop per hole or outer border, "
-                "written as four files into an output directory");
+                "written as five files into an output directory");
   add_common_options(*detect, raw, detection_defaults.neighborhood.k);
   detect
       ->add_option("-o,--out", raw.out,
@@ -201,6 +202,11 @@ int main_checked(int argc, char** argv)
                    "(the tightest 1-cycle around the hole, when there is one) or boundary (the "
                    "reported boundary's own, as in the thesis) (default: opening)")
       ->type_name("opening|boundary");
+  detect
+      ->add_option("--svg", raw.svg,
+                   "Also write a picture of the result: the cloud seen along its smallest "
+                   "principal axis, the loops coloured by type, a legend (written atomically)")
+      ->type_name("FILE");
   detect->add_flag("--estimate-normals", raw.estimate_normals,
                    "Estimate normals (PCA) even when the cloud's file has some (PLY nx ny nz, "
                    "XYZ with 6 columns, NOFF); by default the file's normals are used");
@@ -218,6 +224,9 @@ int main_checked(int argc, char** argv)
       "classification\n"
       "                (hole normal, dot array, longest orthogonal and parallel chains)\n"
       "  points.ply    the points with properties probability, boundary, loop and colours\n"
+      "  view.html     the result in 3D, for a browser (self-contained, no network): loops "
+      "coloured\n"
+      "                by type, a table of the loops, orbit/zoom\n"
       "JSON keys: command cloud out points spacing radius k beta0 beta1 (null for --method "
       "feature)\n"
       "loops holes (loops not outer) loop_types {surface physical outer unknown} "
@@ -260,6 +269,7 @@ int main_checked(int argc, char** argv)
     detect_options.cloud = raw.cloud;
     detect_options.out = raw.out;
     detect_options.quiet = raw.quiet;
+    detect_options.svg = raw.svg;
     detect_options.threads = threads;
     holes3d::Detection_options& detection = detect_options.detection;
     detection.neighborhood.k = k;

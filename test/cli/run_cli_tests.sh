@@ -262,9 +262,9 @@ else
 fi
 
 # ---------------------------------------------------------------- detect
-detect_files="boundary.txt loops.txt points.ply report.json"
+detect_files="boundary.txt loops.txt points.ply report.json view.html"
 
-# check_detect_dir DIR N JSON_LINE [MIN_LOOPS]: the four files are there, alone, and consistent
+# check_detect_dir DIR N JSON_LINE [MIN_LOOPS]: the five files are there, alone, and consistent
 # with each other, with N points, and with the JSON line; prints "ok" or the problems.
 check_detect_dir() {
   python3 - "$@" <<'PY'
@@ -273,7 +273,7 @@ out, n, line = sys.argv[1], int(sys.argv[2]), json.loads(sys.argv[3])
 min_loops = int(sys.argv[4]) if len(sys.argv) > 4 else 1
 problems = []
 names = sorted(os.listdir(out))
-if names != ["boundary.txt", "loops.txt", "points.ply", "report.json"]:
+if names != ["boundary.txt", "loops.txt", "points.ply", "report.json", "view.html"]:
     problems.append("files: %s" % names)
     print("; ".join(problems))
     sys.exit()
@@ -375,6 +375,9 @@ expect_error "detect: --out is a file" "$in/not_a_dir: exists and is not a direc
 # The output directory is checked before the input is even read.
 expect_error "detect: --out checked first" "$in/not_a_dir/d: cannot create" \
   detect "$in/missing.ply" --out "$in/not_a_dir/d"
+expect_error "detect: --svg in a missing directory" "$in/no_dir/v.svg: cannot create the output file" \
+  detect "$good" --out "$in/d_svg" --svg "$in/no_dir/v.svg"
+if [ ! -e "$in/d_svg" ]; then pass "detect: a bad --svg creates no directory"; else fail "detect: bad --svg" "created $in/d_svg"; fi
 # With the default directory, named after the cloud, a missing cloud is the error.
 expect_error "detect: missing cloud" "$in/missing.ply: no such file" detect "$in/missing.ply"
 if [ ! -e "$in/missing.holes" ]; then pass "detect: missing cloud creates no directory"; else fail "detect: missing cloud" "created $in/missing.holes"; fi
