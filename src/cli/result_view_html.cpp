@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -96,7 +97,6 @@ Json scene_json(const View_scene& scene, std::size_t max_cloud_points)
   std::vector<Point_id> loop_vertices;
   for (const View_loop& loop : scene.loops) {
     loops.push_back({{"kind", view::style_of(view::loop_kind(loop)).name},
-                     {"type", to_string(loop.type)},
                      {"length", loop.length},
                      {"area", loop.area},
                      {"points", loop.vertices.size()}});

@@ -86,6 +86,17 @@ class Page:
                                                    "button": "left" if event != "mouseMoved"
                                                    else "none", "clickCount": 1})
 
+    def drag(self, start, end, steps=10):
+        """A left-button drag from `start` to `end` (viewport coordinates)."""
+        mouse = lambda kind, x, y, buttons, **more: self.call(
+            "Input.dispatchMouseEvent", dict(type=kind, x=x, y=y, buttons=buttons, **more))
+        mouse("mouseMoved", start[0], start[1], 0)
+        mouse("mousePressed", start[0], start[1], 1, button="left", clickCount=1)
+        for i in range(1, steps + 1):
+            mouse("mouseMoved", start[0] + (end[0] - start[0]) * i / steps,
+                  start[1] + (end[1] - start[1]) * i / steps, 1, button="left")
+        mouse("mouseReleased", end[0], end[1], 0, button="left", clickCount=1)
+
     def screenshot(self):
         """The viewport as PNG bytes."""
         result = self.call("Page.captureScreenshot", {"format": "png"}, timeout=60)

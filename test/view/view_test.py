@@ -183,6 +183,16 @@ def check_page(checks, browser, case, out, kinds, data, artefacts):
                  len(again) == len(projections[smallest]) and moved < 0.5
                  and page.evaluate("holes3dView.selected") == -1, "moved %.2f px" % moved)
 
+    # A drag orbits the view; reset view comes back.
+    height, width = pixels.shape[:2]
+    page.drag((left + width / 2, top + height / 2), (left + width / 2 + 80, top + height / 2 - 140))
+    screenshot(page, os.path.join(artefacts, name + "-orbited.png"))
+    orbited = page.evaluate("holes3dView.project(%d)" % smallest)
+    moved = max((abs(a[0] - b[0]) + abs(a[1] - b[1]) for a, b in
+                 zip(orbited, projections[smallest])), default=0)
+    checks.check("%s: a drag turns the view" % name, moved > 20, "moved %.1f px" % moved)
+    page.evaluate("document.getElementById('reset').click()")
+
     # A click on a loop in the picture selects it (the largest: nothing else under it).
     largest = max(range(len(kinds)), key=lambda i: extent(projections[i]))
     x, y = projections[largest][len(projections[largest]) // 2]

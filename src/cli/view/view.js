@@ -142,7 +142,7 @@
       return points;
     }
     const pointObjects = [
-      addPoints('cloud', data.cloud.positions, data.colours.cloud, 0.75 * spacing * density, 1.5),
+      addPoints('cloud', data.cloud.positions, data.colours.cloud, 0.75 * spacing * density, 2),
       addPoints('boundary', data.boundary.positions, data.colours.boundary, 0.95 * spacing, 2.5),
     ];
 
@@ -187,7 +187,8 @@
     controls.screenSpacePanning = true;
     controls.maxDistance = radius * 30;
     controls.minDistance = spacing;
-    controls.keys = {};
+    // The arrow keys scroll the panel, not the view.
+    controls.enableKeys = false;
 
     // The first view: along the smallest principal axis, as the SVG (the frame is the
     // principal one: x to the right, y up).
@@ -329,7 +330,6 @@
       select: (index) => select(index, true),
       reset: reset,
       project: project,
-      renderer: renderer.getContext().getParameter(renderer.getContext().VERSION),
     });
   }
 
