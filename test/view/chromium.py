@@ -129,7 +129,7 @@ class Chromium:
             "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
             "--disable-quic", "--no-first-run", "--disable-background-networking",
             "--disable-component-update", "--disable-sync", "--disable-extensions",
-            "--hide-scrollbars", "--force-device-scale-factor=1",
+            "--hide-scrollbars", "--force-device-scale-factor=1", "--disable-dev-shm-usage",
             "--user-data-dir=" + self._profile, "--remote-debugging-pipe",
             "--window-size=%d,%d" % (self.width, self.height), "about:blank"]
         try:
