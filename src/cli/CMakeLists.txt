@@ -47,4 +47,5 @@ add_custom_command(
 file(GLOB HOLES3D_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/result_view*.cpp)
 add_library(holes3d_view STATIC ${HOLES3D_VIEW_SOURCES} ${view_assets_cpp})
 target_include_directories(holes3d_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(holes3d_view PUBLIC holes3d PRIVATE holes3d_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(holes3d_view PUBLIC holes3d
+                                   PRIVATE holes3d_warnings nlohmann_json::nlohmann_json)

@@ -50,8 +50,9 @@ class Checks:
         return condition
 
 
-def detect(holes3d, cloud, out, svg):
-    result = subprocess.run([holes3d, "detect", cloud, "-o", out, "--svg", svg, "-q"],
+def detect(holes3d, cloud, out, svg, *options):
+    command = [holes3d, "detect", cloud, "-o", out, "--svg", svg, "-q"] + list(options)
+    result = subprocess.run(command,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     if result.returncode != 0:
         raise RuntimeError("holes3d detect %r failed (%d): %s"
@@ -110,7 +111,8 @@ def screenshot(page, path):
 
 def canvas_pixels(page, pixels):
     rect = page.evaluate("(() => { const r = document.getElementById('canvas')"
-                         ".getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()")
+                         ".getBoundingClientRect(); "
+                         "return [r.left, r.top, r.width, r.height]; })()")
     left, top, width, height = (int(round(v)) for v in rect)
     return pixels[top:top + height, left:left + width], (left, top)
 
@@ -279,6 +281,15 @@ def main():
         print("loop kinds in the test data: " + ", ".join(seen))
 
         checks = Checks()
+        # The pictures are a function of the result: the same bytes on one thread.
+        first = cases[0]
+        again = os.path.join(work, "sequential")
+        detect(arguments.holes3d, first["cloud"], again, again + ".svg", "--threads", "1")
+        same = [open(a, "rb").read() == open(b, "rb").read() for a, b in
+                ((os.path.join(first["out"], "view.html"), os.path.join(again, "view.html")),
+                 (first["svg"], again + ".svg"))]
+        checks.check("view.html and the SVG are the same bytes with --threads 1", all(same),
+                     "same: %s" % same)
         try:
             browser = chromium.Chromium(width=1280, height=800).__enter__()
         except chromium.Unavailable as error:

@@ -195,8 +195,8 @@
     function home() {
       const size = box.getSize(new THREE.Vector3());
       const tangent = Math.tan(camera.fov * Math.PI / 360);
-      const distance = 1.1 * Math.max(size.y / 2 / tangent, size.x / 2 / (tangent * camera.aspect)) +
-                       size.z / 2;
+      const fit = Math.max(size.y / 2 / tangent, size.x / 2 / (tangent * camera.aspect));
+      const distance = 1.1 * fit + size.z / 2;
       camera.up.set(0, 1, 0);
       camera.position.set(centre.x, centre.y, centre.z + Math.max(distance, 2 * spacing));
       controls.target.copy(centre);
