@@ -523,7 +523,7 @@ TEST_CASE("generate_scene: the ground truth itself scores 1", "[generate]")
     INFO(variant.name);
     const Scene scene = generate_scene(variant.kind, variant.options);
     std::vector<Point_id> boundary;
-    std::vector<Detected_loop> loops;
+    std::vector<Scored_loop> loops;
     bool axis_only = false;
     for (const Scene_hole& hole : scene.holes) {
       axis_only = axis_only || hole.rim.empty();

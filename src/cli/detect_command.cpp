@@ -4,7 +4,10 @@
 #include "cloud_input.h"
 #include "detect_outputs.h"
 #include "detect_summary.h"
+#include "detect_view.h"
 #include "output_directory.h"
+#include "output_file.h"
+#include "result_view.h"
 #include "run_record.h"
 #include "stage_display.h"
 
@@ -13,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 namespace holes3d::cli {
@@ -101,6 +105,11 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
                    "(the tightest 1-cycle around the hole, when there is one) or boundary (the "
                    "reported boundary's own, as in the thesis) (default: opening)")
       ->type_name("opening|boundary");
+  detect
+      ->add_option("--svg", arguments.svg,
+                   "Also write a picture of the result: the cloud seen along its smallest "
+                   "principal axis, the loops coloured by type, a legend (written atomically)")
+      ->type_name("FILE");
   detect->add_flag("--estimate-normals", arguments.estimate_normals,
                    "Estimate normals (PCA) even when the cloud's file has some (PLY nx ny nz, "
                    "XYZ with 6 columns, NOFF); by default the file's normals are used");
@@ -152,6 +161,9 @@ void run_detect_command(const Detect_arguments& arguments)
   for (const Output_file_description& file : detect_output_files())
     names.emplace_back(file.name);
   Output_directory directory(record.out, names);
+  std::optional<Output_file> svg_file;
+  if (!arguments.svg.empty())
+    svg_file.emplace(arguments.svg);
 
   clock.start("read", 0);
   Point_cloud input = read_cloud_with_normals(cloud);
@@ -173,7 +185,11 @@ void run_detect_command(const Detect_arguments& arguments)
   clock.start("write", 1);
   for (const Output_file_description& file : detect_output_files())
     directory.write(file.name, file.content(reported, input.points, detection));
+  if (svg_file)
+    svg_file->write(view_svg(detect_view_scene(input.points, reported, detection)));
   directory.publish();
+  if (svg_file)
+    svg_file->publish();
   clock.stop();
   record.seconds.emplace_back("total", clock.elapsed());
 

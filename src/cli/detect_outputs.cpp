@@ -1,6 +1,8 @@
 #include "detect_outputs.h"
 
+#include "detect_view.h"
 #include "detection_json.h"
+#include "result_view.h"
 
 #include <holes3d/io/ply_writer.h>
 
@@ -62,6 +64,12 @@ const std::vector<Output_file_description>& detect_output_files()
       {"points.ply", "the points with properties probability, boundary, loop and colours",
        [](const Run_record&, const Point_coordinates& points, const Detection& detection) {
          return points_ply(points, detection);
+       }},
+      {"view.html",
+       "the result in 3D, for a browser (self-contained, no network): loops coloured\n"
+       "                by type, a table of the loops, orbit/zoom",
+       [](const Run_record& record, const Point_coordinates& points, const Detection& detection) {
+         return view_html(detect_view_scene(points, record, detection));
        }}};
   return files;
 }

@@ -25,7 +25,7 @@ struct Output_file_description
                          const Detection& detection);
 };
 
-/// boundary.txt, loops.txt, report.json and points.ply, in that order.
+/// boundary.txt, loops.txt, report.json, points.ply and view.html, in that order.
 const std::vector<Output_file_description>& detect_output_files();
 
 /// boundary.txt: one boundary point id per line, ascending.
