@@ -63,6 +63,7 @@ target_link_libraries(holes3d_io PUBLIC holes3d PRIVATE $<BUILD_INTERFACE:holes3
 set_target_properties(holes3d_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io)
 
 add_subdirectory(tools)
+add_subdirectory(doc)
 
 add_subdirectory(src/cli)
 

@@ -18,6 +18,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 add_subdirectory(view)
+add_subdirectory(compile_fail)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
   add_subdirectory(install)
 endif()
@@ -44,3 +45,8 @@ if(EXISTS ${HOLES3D_SHARED_DIR}/data AND EXISTS ${HOLES3D_SHARED_DIR}/eval/score
                    ${HOLES3D_SHARED_DIR}/eval/score.py ${HOLES3D_AGREEMENT_SCENES})
   set_tests_properties(evaluate_agrees_with_score_py PROPERTIES TIMEOUT 900)
 endif()
+
+# The README's stage-by-stage code is the example's (which compiles and runs as a test).
+add_test(NAME readme_quotes_stage_example
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_snippet.py
+                 ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/examples/stage_by_stage.cpp)

@@ -1,6 +1,8 @@
-// The one-call front end (detect_holes): hole types on whole clouds (ALGORITHMS.md section 7),
-// CGAL point ranges and kernels, user or estimated normals, the probability map, the report.
-#include <holes3d/detect_holes.h>
+// The CGAL front end: detect_holes on whole clouds (hole types, ALGORITHMS.md section 7), CGAL
+// point ranges and kernels, user or estimated normals, the probability map; named parameters,
+// one set of defaults through every route, the callback, results in the user's kernel, two
+// threads at once.
+#include <holes3d/holes3d.h>
 #include <holes3d/tools/synthetic_scenes.h>
 
 #include "support/clouds.h"
@@ -15,8 +17,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -288,5 +292,162 @@ TEST_CASE("detect_holes: warnings and bad input", "[detect_holes]")
     test::Oriented_cloud cloud = plate();
     cloud.normals[7] = {0, 0, 0};
     CHECK_THROWS_AS(detect_holes(point_set(cloud, true)), std::invalid_argument);
+  }
+}
+
+TEST_CASE("detect_holes: named parameters are honoured", "[detect_holes][parameters]")
+{
+  const Point_set points = point_set(plate(), false);
+  SECTION("neighbor_radius and number_of_neighbors set epsilon and k")
+  {
+    const Detection detection =
+        detect_holes(points, holes3d::parameters::neighbor_radius(2.2).number_of_neighbors(12));
+    CHECK(detection.options.neighborhood.epsilon == 2.2);
+    CHECK(detection.diagnostics.scale.epsilon == 2.2);
+    CHECK(detection.options.neighborhood.k == 12);
+    CHECK(detection.diagnostics.scale.k == 12);
+  }
+  SECTION("boundary_threshold sets tau")
+  {
+    const Detection detection = detect_holes(points, holes3d::parameters::boundary_threshold(0.4));
+    CHECK(detection.options.threshold == 0.4);
+    CHECK(detection.per_point.candidates.ids ==
+          select_boundary_candidates(detection.per_point.criteria, 0.4).ids);
+    CHECK(detection.per_point.candidates.ids !=
+          select_boundary_candidates(detection.per_point.criteria, 0.3).ids);
+  }
+  SECTION("detection_method and detection_options; a parameter overrides the options")
+  {
+    const Detection feature =
+        detect_holes(points, holes3d::parameters::detection_method(Detection_method::feature));
+    CHECK(feature.options.method == Detection_method::feature);
+    CHECK_FALSE(feature.diagnostics.betti_1);
+    Detection_options options;
+    options.boundary = Boundary_kind::search;
+    options.threshold = 0.25;
+    const Detection given = detect_holes(
+        points, holes3d::parameters::detection_options(options).boundary_threshold(0.35));
+    CHECK(given.options.threshold == 0.35);
+    REQUIRE_FALSE(given.loops.empty());
+    for (const Detected_loop& loop : given.loops)
+      CHECK(loop.chosen == Boundary_kind::search);
+    // The positional options and the named ones agree.
+    CHECK(boundaries(detect_holes(points, options)) ==
+          boundaries(detect_holes(points, holes3d::parameters::detection_options(options))));
+  }
+  SECTION("bad values are refused")
+  {
+    CHECK_THROWS_AS(detect_holes(points, holes3d::parameters::number_of_neighbors(0)),
+                    std::invalid_argument);
+    CHECK_THROWS_AS(detect_holes(points, holes3d::parameters::boundary_threshold(1.5)),
+                    std::invalid_argument);
+    CHECK_THROWS_AS(detect_holes(points, holes3d::parameters::neighbor_radius(-1.0)),
+                    std::invalid_argument);
+  }
+}
+
+TEST_CASE("detect_holes: every route gives the same probabilities, Betti numbers and loops",
+          "[detect_holes][defaults]")
+{
+  const Point_set points = point_set(plate(), false);
+  const Detection one_call = detect_holes(points);
+  const Detection coordinates = detect_holes_in_coordinates(plate().points);
+  CHECK(boundaries(one_call) == boundaries(coordinates));
+  CHECK(one_call.per_point.boundary_points == coordinates.per_point.boundary_points);
+
+  // Stage by stage with each stage's defaults.
+  const Neighborhood neighborhood = build_neighborhood(points);
+  CHECK(neighborhood.scale.epsilon == one_call.diagnostics.scale.epsilon);
+  CHECK(neighborhood.scale.k == one_call.diagnostics.scale.k);
+  const std::vector<Boundary_criteria> criteria =
+      estimate_boundary_probabilities(points, neighborhood.graph);
+  REQUIRE(criteria.size() == one_call.per_point.criteria.size());
+  std::size_t different = 0;
+  for (std::size_t p = 0; p < criteria.size(); ++p)
+    different += criteria[p].probability != one_call.per_point.criteria[p].probability;
+  CHECK(different == 0);
+  const Topology topology = compute_topology(points);
+  CHECK(topology.persistence.betti_0 == *one_call.diagnostics.betti_0);
+  CHECK(topology.persistence.betti_1 == *one_call.diagnostics.betti_1);
+  const Rips_complex_2 complex =
+      build_rips_complex_2(points, neighborhood.graph, neighborhood.scale.epsilon);
+  const Persistence persistence = compute_persistence(complex);
+  CHECK(persistence.essential_edges == topology.persistence.essential_edges);
+  CHECK(extract_topological_boundaries(points, complex, persistence).size() ==
+        topology.boundaries.size());
+}
+
+TEST_CASE("detect_holes: the callback gets the fraction done and can cancel",
+          "[detect_holes][callback]")
+{
+  Point_set points = point_set(plate(), false);
+  std::vector<double> fractions;
+  const std::function<bool(double)> record = [&fractions](double fraction) {
+    fractions.push_back(fraction);
+    return true;
+  };
+  const Detection complete = detect_holes(points, holes3d::parameters::callback(record));
+  CHECK_FALSE(complete.interrupted);
+  REQUIRE(fractions.size() >= 5);
+  CHECK(fractions.front() == 0);
+  CHECK(std::is_sorted(fractions.begin(), fractions.end()));
+  CHECK(fractions.back() < 1);
+  CHECK(boundaries(complete) == boundaries(detect_holes(points)));
+
+  auto probability = points.add_property_map<double>("probability", -1.0).first;
+  std::size_t calls = 0;
+  const std::function<bool(double)> cancel_third = [&calls](double) { return ++calls < 3; };
+  const Detection cancelled = detect_holes(
+      points, holes3d::parameters::callback(cancel_third).boundary_probability_map(probability));
+  CHECK(cancelled.interrupted);
+  CHECK(calls == 3);
+  CHECK(cancelled.loops.empty());
+  CHECK(cancelled.per_point.criteria.empty());
+  CHECK(cancelled.diagnostics.seconds.size() == 2);
+  for (Point_set::Index item : points)
+    CHECK(probability[item] == -1.0); // nothing written
+}
+
+TEST_CASE("detect_holes: loops in the user's kernel", "[detect_holes][kernel]")
+{
+  const Detection detection = detect_holes(point_set(plate(), false));
+  std::size_t found = 0;
+  for (const Detected_loop& loop : detection.loops) {
+    if (!around(loop.boundary().vertices, bore))
+      continue;
+    ++found;
+    const Epick::Point_3 centre = loop_centre<Epick>(loop);
+    CHECK(std::hypot(centre.x() - bore.x, centre.y() - bore.y) < spacing);
+    const Epick::Vector_3 normal = loop_normal<Epick>(loop);
+    CHECK(std::abs(normal.z()) > 0.99);
+    const Epick::Plane_3 plane = loop_plane<Epick>(loop);
+    CHECK(plane.has_on(centre));
+    const Cartesian::Point_3 same = loop_centre<Cartesian>(loop);
+    CHECK(same.x() == centre.x());
+  }
+  CHECK(found == 1);
+}
+
+TEST_CASE("detect_holes: two threads at once get what they get one after the other",
+          "[detect_holes][reentrant]")
+{
+  const Point_set plate_points = point_set(plate(), false);
+  const Point_set other_points =
+      point_set(test::drilled_plate_scan(24, spacing, {12, 12, 4}, 4, {}, 7), false);
+  const Detection plate_alone = detect_holes<CGAL::Parallel_if_available_tag>(plate_points);
+  const Detection other_alone = detect_holes<CGAL::Parallel_if_available_tag>(other_points);
+  for (int round = 0; round < 2; ++round) {
+    Detection plate_concurrent, other_concurrent;
+    std::thread first(
+        [&] { plate_concurrent = detect_holes<CGAL::Parallel_if_available_tag>(plate_points); });
+    std::thread second(
+        [&] { other_concurrent = detect_holes<CGAL::Sequential_tag>(other_points); });
+    first.join();
+    second.join();
+    CHECK(boundaries(plate_concurrent) == boundaries(plate_alone));
+    CHECK(boundaries(other_concurrent) == boundaries(other_alone));
+    CHECK(plate_concurrent.per_point.boundary_points == plate_alone.per_point.boundary_points);
+    CHECK(other_concurrent.per_point.boundary_points == other_alone.per_point.boundary_points);
+    CHECK(plate_concurrent.diagnostics.warnings == plate_alone.diagnostics.warnings);
   }
 }

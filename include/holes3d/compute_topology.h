@@ -16,11 +16,14 @@
 
 namespace holes3d {
 
+/// What compute_topology gives.
 struct Topology
 {
   /// The graph and the scale values actually used (spacing, epsilon, k).
   Neighborhood neighborhood;
+  /// The Rips 2-skeleton at epsilon.
   Rips_complex_2 complex;
+  /// Its Betti numbers, pairs and essential edges.
   Persistence persistence;
   /// One per essential edge, in the order of persistence.essential_edges.
   std::vector<Topological_boundary> boundaries;

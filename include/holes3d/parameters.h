@@ -41,15 +41,26 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   {                                                                                                \
     return {value, *this};                                                                         \
   }
+  /// Appends point_map: the position of an element (a readable property map to a Point_3).
   HOLES3D_NAMED_PARAMETER(point_map, CGAL::internal_np::point_t)
+  /// Appends normal_map: the user's normals (a readable property map to a Vector_3).
   HOLES3D_NAMED_PARAMETER(normal_map, CGAL::internal_np::normal_t)
+  /// Appends neighbor_radius: epsilon, the neighbourhood and Rips radius (0: the default).
   HOLES3D_NAMED_PARAMETER(neighbor_radius, CGAL::internal_np::neighbor_radius_t)
+  /// Appends callback: `bool(double fraction)` called as each stage starts; false cancels.
   HOLES3D_NAMED_PARAMETER(callback, CGAL::internal_np::callback_t)
+  /// Appends geom_traits: taken by no holes3d function: a call with it does not compile.
   HOLES3D_NAMED_PARAMETER(geom_traits, CGAL::internal_np::geom_traits_t)
+  /// Appends number_of_neighbors: k, the nearest neighbours every neighbourhood holds.
   HOLES3D_NAMED_PARAMETER(number_of_neighbors, internal_np::number_of_neighbors_t)
+  /// Appends boundary_threshold: tau of the boundary candidates.
   HOLES3D_NAMED_PARAMETER(boundary_threshold, internal_np::boundary_threshold_t)
+  /// Appends detection_method: a holes3d::Detection_method.
   HOLES3D_NAMED_PARAMETER(detection_method, internal_np::detection_method_t)
+  /// Appends detection_options: a whole holes3d::Detection_options (the parameters above override
+  /// it).
   HOLES3D_NAMED_PARAMETER(detection_options, internal_np::detection_options_t)
+  /// Appends boundary_probability_map: a writable property map that receives Pi per point.
   HOLES3D_NAMED_PARAMETER(boundary_probability_map, internal_np::boundary_probability_map_t)
 #undef HOLES3D_NAMED_PARAMETER
 };
@@ -76,15 +87,30 @@ namespace parameters {
   {                                                                                                \
     return Named_function_parameters<Value, TAG>(value);                                           \
   }
+/// Starts a chain with point_map: the position of an element (a readable property map to a
+/// Point_3).
 HOLES3D_FIRST_NAMED_PARAMETER(point_map, CGAL::internal_np::point_t)
+/// Starts a chain with normal_map: the user's normals (a readable property map to a Vector_3).
 HOLES3D_FIRST_NAMED_PARAMETER(normal_map, CGAL::internal_np::normal_t)
+/// Starts a chain with neighbor_radius: epsilon, the neighbourhood and Rips radius (0: the
+/// default).
 HOLES3D_FIRST_NAMED_PARAMETER(neighbor_radius, CGAL::internal_np::neighbor_radius_t)
+/// Starts a chain with callback: `bool(double fraction)` called as each stage starts; false
+/// cancels.
 HOLES3D_FIRST_NAMED_PARAMETER(callback, CGAL::internal_np::callback_t)
+/// Starts a chain with geom_traits: taken by no holes3d function: a call with it does not compile.
 HOLES3D_FIRST_NAMED_PARAMETER(geom_traits, CGAL::internal_np::geom_traits_t)
+/// Starts a chain with number_of_neighbors: k, the nearest neighbours every neighbourhood holds.
 HOLES3D_FIRST_NAMED_PARAMETER(number_of_neighbors, internal_np::number_of_neighbors_t)
+/// Starts a chain with boundary_threshold: tau of the boundary candidates.
 HOLES3D_FIRST_NAMED_PARAMETER(boundary_threshold, internal_np::boundary_threshold_t)
+/// Starts a chain with detection_method: a holes3d::Detection_method.
 HOLES3D_FIRST_NAMED_PARAMETER(detection_method, internal_np::detection_method_t)
+/// Starts a chain with detection_options: a whole holes3d::Detection_options (the parameters above
+/// override it).
 HOLES3D_FIRST_NAMED_PARAMETER(detection_options, internal_np::detection_options_t)
+/// Starts a chain with boundary_probability_map: a writable property map that receives Pi per
+/// point.
 HOLES3D_FIRST_NAMED_PARAMETER(boundary_probability_map, internal_np::boundary_probability_map_t)
 #undef HOLES3D_FIRST_NAMED_PARAMETER
 

@@ -16,9 +16,9 @@ namespace holes3d {
 /// Weights of the angle, half-disc and shape criteria in the combined probability.
 struct Criterion_weights
 {
-  double angle = 1.0 / 3;
-  double half_disc = 1.0 / 3;
-  double shape = 1.0 / 3;
+  double angle = 1.0 / 3;     ///< w_angle, of the largest angular gap Pi_angle
+  double half_disc = 1.0 / 3; ///< w_mu, of the half-disc criterion Pi_mu
+  double shape = 1.0 / 3;     ///< w_phi, of the shape criterion Pi_phi
 };
 
 /// \throws std::invalid_argument (naming `function`) unless every weight is finite and
@@ -33,9 +33,12 @@ enum class Shape_kernel_width { plain_norm, squared_norm };
 /// The four characteristic neighbourhood shapes, in the order of shape_situation_shares().
 enum class Shape_situation { boundary, interior, corner, line };
 
+/// How the boundary probability is computed (ALGORITHMS.md section 4).
 struct Boundary_criteria_options
 {
+  /// The weights of the three criteria in Pi (equal by default).
   Criterion_weights weights;
+  /// The width of the shape criterion's kernels (the contract's plain norm by default).
   Shape_kernel_width shape_kernel_width = Shape_kernel_width::plain_norm;
   /// sigma = gaussian_width_factor x r_p for the neighbour weights exp(-d^2 / sigma^2) of the
   /// half-disc and shape criteria. 1, not ALGORITHMS.md's 1/3: the thesis' 1/3 weighs little
@@ -75,6 +78,7 @@ struct Boundary_criteria
   /// and last directed neighbours in angular order (the same one twice if there is one), or p
   /// itself twice if there is none, so an edge (p, vertex) may be a loop to be skipped.
   std::array<Point_id, 2> max_angle_vertices{};
+  /// Whether the criteria could be measured (see Criteria_status).
   Criteria_status status = Criteria_status::few_neighbors;
 };
 

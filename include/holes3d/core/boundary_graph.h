@@ -13,11 +13,13 @@
 
 namespace holes3d {
 
+/// The thresholds of the boundary graph (ALGORITHMS.md section 4).
 struct Boundary_graph_options
 {
   /// An edge is eligible iff w_total < max_total_weight and w_prob < max_probability_weight
   /// (the thesis' 3 and 1.1).
   double max_total_weight = 3;
+  /// See max_total_weight.
   double max_probability_weight = 1.1;
   /// An edge closing a cycle is kept only when the shortest path between its ends in the graph
   /// kept so far has at least loop_length_factor x 2 pi epsilon / d edges (d = mean eligible edge
@@ -28,8 +30,8 @@ struct Boundary_graph_options
 /// One kept edge, u < v, with its weights.
 struct Boundary_edge
 {
-  Point_id u;
-  Point_id v;
+  Point_id u; ///< the smaller end
+  Point_id v; ///< the larger end
   /// w_prob = 2 - Pi(u) - Pi(v).
   double probability_weight;
   /// w_total = w_prob + w_density, w_density = 2 |u - v| / (r_u + r_v).
@@ -43,9 +45,11 @@ class Boundary_graph
 {
 public:
   Boundary_graph() = default;
+  /// The graph of `edges` (as build_boundary_graph keeps them) over `number_of_points` ids.
   Boundary_graph(std::size_t number_of_points, std::vector<Boundary_edge> edges,
                  std::size_t minimum_loop_edges, double mean_edge_length);
 
+  /// Every point id is a vertex, most without an edge.
   std::size_t number_of_points() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   /// In the order Kruskal's rule kept them (ascending w_total, ties by (u, v)).
   const std::vector<Boundary_edge>& edges() const { return edges_; }
@@ -54,6 +58,7 @@ public:
   {
     return {targets_.data() + offsets_[p], targets_.data() + offsets_[p + 1]};
   }
+  /// The number of kept edges at p.
   std::size_t degree(Point_id p) const { return offsets_[p + 1] - offsets_[p]; }
   /// Whether the connected component of p holds a cycle (some kept edge closes one).
   bool on_cyclic_component(Point_id p) const { return cyclic_[p] != 0; }

@@ -24,8 +24,8 @@ namespace holes3d {
 /// metrics. A closed loop starts after its shortest step.
 struct Loop_boundary
 {
-  std::vector<Point_id> vertices;
-  Loop_metrics metrics;
+  std::vector<Point_id> vertices; ///< point ids in loop order
+  Loop_metrics metrics;           ///< its measures (section 6)
 };
 
 /// A loop the detection reports: a hole (surface, physical or unknown) or an outer border of
@@ -35,11 +35,13 @@ struct Detected_loop
   /// `outer` for a border around data; `physical` for a rimless hole; otherwise the
   /// classification's type.
   Loop_type type = Loop_type::unknown;
+  /// A hole, not an outer border.
   bool is_hole() const { return type != Loop_type::outer; }
   /// The dot array and chains of the reported boundary (computed for outer borders too).
   Hole_classification classification;
-  /// The minimal 1-cycle and its constriction, when the topology sees the loop.
+  /// The minimal 1-cycle, when the topology sees the loop.
   std::optional<Loop_boundary> minimal;
+  /// Its constriction by the max-angle vertices (ALGORITHMS.md section 5), with `minimal`.
   std::optional<Loop_boundary> constricted;
   /// The boundary-graph loop (breadth-first search), when the features see the loop.
   std::optional<Loop_boundary> search;
@@ -79,9 +81,11 @@ struct Detection_diagnostics
   double sampling_irregularity = 0;
   /// Betti numbers at epsilon (methods using the topology only).
   std::optional<std::size_t> betti_0;
+  /// See betti_0.
   std::optional<std::size_t> betti_1;
-  /// Edges of the neighbourhood graph and of the boundary graph.
+  /// Edges of the neighbourhood graph.
   std::size_t graph_edges = 0;
+  /// Edges of the boundary graph.
   std::size_t boundary_graph_edges = 0;
   /// Breadth-first searches run by the loop extraction.
   std::size_t searches = 0;
@@ -109,7 +113,9 @@ struct Detection
   /// Boundary chains that close no loop (see open_chain_factor): their vertices are boundary
   /// points.
   std::vector<std::vector<Point_id>> open_chains;
+  /// Normals, probabilities, candidates, boundary points, loop of each point.
   Point_results per_point;
+  /// Scale, Betti numbers, counts, seconds, warnings.
   Detection_diagnostics diagnostics;
 };
 

@@ -42,8 +42,11 @@ enum class Hole_plane {
   opening
 };
 
+/// The option's name, as the command line and report.json spell it ("combined", ...).
 const char* to_string(Detection_method method);
+/// The option's name ("tightest", "minimal", "search", "constricted").
 const char* to_string(Boundary_kind kind);
+/// The option's name ("boundary", "opening").
 const char* to_string(Hole_plane plane);
 
 /// The options of the whole detection. Defaults differ from ALGORITHMS.md sections 0 and 4
@@ -57,13 +60,17 @@ struct Detection_options
   Boundary_criteria_options criteria;
   /// tau: a point whose Pi and whose max-angle vertices' Pi exceed it is a boundary candidate.
   double threshold = 0.3;
+  /// The boundary graph's thresholds.
   Boundary_graph_options graph;
+  /// Which evidence makes the loops.
   Detection_method method = Detection_method::combined;
   /// Which boundary of each loop loops.txt and Detected_loop::boundary() give.
   Boundary_kind boundary = Boundary_kind::tightest;
+  /// The persistence reduction (the plain one is the thesis', the oracle of the optimised one).
   Reduction reduction = Reduction::optimised;
   /// Surface or physical from the dot array of each hole's reported boundary (section 7).
   Hole_classification_options hole_classification;
+  /// Whose plane is a hole's plane in the classification.
   Hole_plane hole_plane = Hole_plane::opening;
   /// A loop is an outer border when its interior occupancy exceeds this (or the data lie
   /// inside it).

@@ -16,6 +16,7 @@ namespace holes3d {
 /// gives `surface`, `physical` or `unknown`.
 enum class Loop_type { surface, physical, outer, unknown };
 
+/// The type's name, as loops.txt spells it: surface, physical, outer, unknown.
 const char* to_string(Loop_type type);
 
 /// What decides `surface`.
@@ -29,10 +30,13 @@ enum class Surface_rule {
   not_physical
 };
 
+/// The rule's name ("parallel_chain", "not_physical").
 const char* to_string(Surface_rule rule);
 
+/// The thresholds and rule of the classification (ALGORITHMS.md section 7).
 struct Hole_classification_options
 {
+  /// What decides `surface` (not_physical by default; the thesis' parallel_chain selectable).
   Surface_rule surface_rule = Surface_rule::not_physical;
   /// A loop point is orthogonal iff |n_h . n_i| < cos(90 - angle), parallel iff
   /// |n_h . n_i| > cos(angle) (the thesis' 20 degrees).
@@ -46,20 +50,26 @@ struct Dot_chain
 {
   /// Index in loop order of its first point.
   std::size_t first = 0;
+  /// Its number of points (0: no such chain).
   std::size_t length = 0;
 };
 
+/// What the dot array of a loop says (ALGORITHMS.md section 7).
 struct Hole_classification
 {
+  /// physical, surface, or unknown (outer is decided by the loop stage, not here).
   Loop_type type = Loop_type::unknown;
   /// The unit normal of the least-squares plane of the loop's points.
   std::array<double, 3> hole_normal{};
   /// |n_h . n_i| per loop point, in loop order.
   std::vector<double> dots;
-  /// The longest orthogonal and parallel chains, and the fractions of the loop they hold.
+  /// The longest chain of orthogonal points (|n_h . n_i| < sin(angle)).
   Dot_chain orthogonal;
+  /// The longest chain of parallel points (|n_h . n_i| > cos(angle)).
   Dot_chain parallel;
+  /// orthogonal.length over the loop's points.
   double orthogonal_fraction = 0;
+  /// parallel.length over the loop's points.
   double parallel_fraction = 0;
 };
 

@@ -19,6 +19,7 @@ namespace holes3d {
 /// \throws std::invalid_argument if start is not a point id of the graph.
 std::vector<Point_id> find_loop_by_search(const Boundary_graph& graph, Point_id start);
 
+/// What extract_loops found.
 struct Loop_extraction
 {
   /// Distinct loops (as vertex cycles, whatever the start and direction), in the order found.

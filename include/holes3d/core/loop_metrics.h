@@ -13,8 +13,10 @@
 
 namespace holes3d {
 
+/// The measures of one loop on its least-squares plane.
 struct Loop_metrics
 {
+  /// Its number of vertices.
   std::size_t vertex_count = 0;
   /// Mean boundary probability Pi over the loop's vertices.
   double mean_probability = 0;
@@ -33,6 +35,7 @@ struct Loop_metrics
   /// loop along its axis (a tube's end). `data_side_spread` is the mean of |s|: a sliver
   /// between two strands of one rim band has data on both sides, mean near 0 and spread high.
   double data_side = 0;
+  /// See data_side.
   double data_side_spread = 0;
   /// Radius of the largest empty circle centred inside the projected loop: the distance from
   /// the best Voronoi vertex inside to the nearest projected loop vertex or interior point. The
@@ -55,6 +58,7 @@ struct Loop_metrics
   bool closed = false;
   /// The least-squares plane of the loop's vertices: a point on it and its unit normal.
   std::array<double, 3> plane_point{};
+  /// See plane_point.
   std::array<double, 3> plane_normal{};
 };
 

@@ -20,14 +20,18 @@ public:
   ///      offsets.back() == neighbors.size(); each row sorted, symmetric.
   Neighborhood_graph(std::vector<std::size_t> offsets, std::vector<Point_id> neighbors);
 
+  /// One row per point.
   std::size_t number_of_points() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   /// Each undirected edge counted once.
   std::size_t number_of_edges() const { return neighbors_.size() / 2; }
+  /// Row p: the neighbours of p, ascending.
   Id_range<Point_id> neighbors(Point_id p) const
   {
     return {neighbors_.data() + offsets_[p], neighbors_.data() + offsets_[p + 1]};
   }
+  /// The CSR row offsets (n + 1 of them).
   const std::vector<std::size_t>& offsets() const { return offsets_; }
+  /// The CSR rows, one after the other.
   const std::vector<Point_id>& neighbor_ids() const { return neighbors_; }
 
 private:
@@ -52,15 +56,16 @@ struct Neighborhood_scale
 /// 12 neighbours (doc/design.md); every entry point shares this default.
 struct Neighborhood_options
 {
-  std::size_t k = 24;
-  double epsilon = 0;
-  double epsilon_factor = 2.5;
+  std::size_t k = 24;          ///< the nearest neighbours every row holds
+  double epsilon = 0;          ///< the radius (0: epsilon_factor x the average spacing)
+  double epsilon_factor = 2.5; ///< the default radius in average spacings
 };
 
+/// What build_neighborhood gives.
 struct Neighborhood
 {
-  Neighborhood_graph graph;
-  Neighborhood_scale scale;
+  Neighborhood_graph graph; ///< the symmetric k-epsilon-NN graph
+  Neighborhood_scale scale; ///< the spacing, epsilon and k used
 };
 
 /// Builds the symmetric k-epsilon-NN graph with one CGAL kd-tree: N_k(p) = the k nearest other

@@ -17,9 +17,9 @@ using Normal_vectors = std::vector<std::array<double, 3>>;
 /// A right-handed orthonormal frame: u x v = normal.
 struct Tangent_frame
 {
-  std::array<double, 3> normal;
-  std::array<double, 3> u;
-  std::array<double, 3> v;
+  std::array<double, 3> normal; ///< unit normal
+  std::array<double, 3> u;      ///< first unit axis of the plane
+  std::array<double, 3> v;      ///< second unit axis, normal x u
 };
 
 /// The frame of the plane orthogonal to `normal` (any length). u is a function of the normal

@@ -16,15 +16,17 @@ namespace holes3d {
 /// A positive edge killed by a negative triangle.
 struct Persistence_pair
 {
-  Edge_id edge;
-  Triangle_key triangle;
+  Edge_id edge;          ///< the positive edge
+  Triangle_key triangle; ///< the negative triangle that kills it
 
+  /// Same edge, same triangle.
   friend bool operator==(const Persistence_pair& a, const Persistence_pair& b)
   {
     return a.edge == b.edge && a.triangle == b.triangle;
   }
 };
 
+/// Which reduction computes the pairs (both give the same).
 enum class Reduction {
   /// The thesis' reduction (Edelsbrunner-Letscher-Zomorodian): every triangle in filtration
   /// order, its positive edges reduced against the table of stored cycles. Memory and time grow
@@ -35,10 +37,11 @@ enum class Reduction {
   optimised
 };
 
+/// The persistence of a Rips 2-skeleton at its radius (ALGORITHMS.md 3.2-3.3).
 struct Persistence
 {
-  std::size_t betti_0 = 0;
-  std::size_t betti_1 = 0;
+  std::size_t betti_0 = 0; ///< connected components
+  std::size_t betti_1 = 0; ///< independent 1-cycles: positive edges less negative triangles
   /// Negative edges: the minimum spanning forest of the complex (union-find in filtration
   /// order), ascending.
   std::vector<Edge_id> forest_edges;
@@ -48,6 +51,7 @@ struct Persistence
   std::vector<Edge_id> essential_edges;
   /// Positive triangles (they create 2-cycles of the 2-skeleton).
   std::size_t positive_triangles = 0;
+  /// Triangles of the complex.
   std::size_t number_of_triangles = 0;
 };
 
@@ -62,10 +66,14 @@ struct Positive_edge_reduction
   /// T: per edge, the reduced lambda stored there (sorted), empty if the edge is not killed.
   std::vector<std::vector<Edge_id>> stored;
 };
+/// The plain reduction of the thesis' worked example form (see Positive_edge_reduction).
 Positive_edge_reduction
 reduce_positive_edge_sets(const std::vector<std::array<Edge_id, 3>>& triangles,
                           const std::vector<bool>& positive);
 
+/// Betti numbers, persistence pairs, forest and essential edges of `complex` at its radius
+/// (ALGORITHMS.md 3.2-3.3). Both reductions give the same pairs; every execution the same
+/// result.
 Persistence compute_persistence(const Rips_complex_2& complex,
                                 Reduction reduction = Reduction::optimised,
                                 Execution execution = Execution::sequential);

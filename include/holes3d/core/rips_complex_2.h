@@ -16,9 +16,9 @@ namespace holes3d {
 /// An edge {u, v}, u < v, of length at most epsilon.
 struct Rips_edge
 {
-  Point_id u;
-  Point_id v;
-  double length;
+  Point_id u;    ///< the smaller end
+  Point_id v;    ///< the larger end
+  double length; ///< |u - v|
 };
 
 /// A triangle named by its longest edge in filtration order and the vertex opposite it.
@@ -26,25 +26,28 @@ struct Rips_edge
 /// which is the lexicographic order of their sorted vertex triples.
 struct Triangle_key
 {
-  Edge_id max_edge;
-  Point_id apex;
+  Edge_id max_edge; ///< the longest edge (the youngest in filtration order)
+  Point_id apex;    ///< the vertex opposite it
 
+  /// The filtration order of triangles.
   friend bool operator<(const Triangle_key& a, const Triangle_key& b)
   {
     return a.max_edge != b.max_edge ? a.max_edge < b.max_edge : a.apex < b.apex;
   }
+  /// The same triangle.
   friend bool operator==(const Triangle_key& a, const Triangle_key& b)
   {
     return a.max_edge == b.max_edge && a.apex == b.apex;
   }
+  /// Another triangle.
   friend bool operator!=(const Triangle_key& a, const Triangle_key& b) { return !(a == b); }
 };
 
 /// A triangle with its three edges, youngest first: edges[0] == key.max_edge.
 struct Rips_triangle
 {
-  Triangle_key key;
-  std::array<Edge_id, 3> edges;
+  Triangle_key key;             ///< its name and place in the filtration
+  std::array<Edge_id, 3> edges; ///< youngest first
 };
 
 /// Vertices are the points; edges are the pairs at distance <= epsilon, numbered in filtration
@@ -55,8 +58,11 @@ class Rips_complex_2
 public:
   Rips_complex_2() = default;
 
+  /// The radius.
   double epsilon() const { return epsilon_; }
+  /// The points.
   std::size_t number_of_vertices() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  /// The pairs within epsilon.
   std::size_t number_of_edges() const { return edges_.size(); }
   /// Edges in filtration order: edges()[e] is edge e.
   const std::vector<Rips_edge>& edges() const { return edges_; }
@@ -66,6 +72,7 @@ public:
   {
     return {adjacent_.data() + offsets_[p], adjacent_.data() + offsets_[p + 1]};
   }
+  /// The ids of the edges to neighbors(p), in the same order.
   Id_range<Edge_id> incident_edges(Point_id p) const
   {
     return {incident_.data() + offsets_[p], incident_.data() + offsets_[p + 1]};

@@ -22,6 +22,7 @@ using Progress_callback = std::function<bool(const std::string& stage, double fr
 class Stage_clock
 {
 public:
+  /// Records into `seconds`, announces each stage to `progress` (if any).
   explicit Stage_clock(Stage_seconds& seconds, Progress_callback progress = {})
       : seconds_(seconds), progress_(std::move(progress)), start_(Clock::now())
   {

@@ -31,6 +31,7 @@ struct Topological_boundary
   std::vector<Point_id> constricted;
   /// Least-squares plane of B_initial: a point on it and its unit normal.
   std::array<double, 3> plane_point{};
+  /// See plane_point.
   std::array<double, 3> plane_normal{};
   /// The hole centre (largest empty circle of the hole inside the polygon), in 3D on the
   /// plane; plane_point when not a hole.

@@ -25,12 +25,12 @@ template <class Id>
 class Id_range
 {
 public:
-  Id_range(const Id* first, const Id* last) : first_(first), last_(last) {}
-  const Id* begin() const { return first_; }
-  const Id* end() const { return last_; }
-  std::size_t size() const { return static_cast<std::size_t>(last_ - first_); }
-  bool empty() const { return first_ == last_; }
-  const Id& operator[](std::size_t i) const { return first_[i]; }
+  Id_range(const Id* first, const Id* last) : first_(first), last_(last) {}     ///< [first, last)
+  const Id* begin() const { return first_; }                                    ///< the first id
+  const Id* end() const { return last_; }                                       ///< past the last
+  std::size_t size() const { return static_cast<std::size_t>(last_ - first_); } ///< the count
+  bool empty() const { return first_ == last_; }                                ///< no id
+  const Id& operator[](std::size_t i) const { return first_[i]; }               ///< the i-th id
 
 private:
   const Id* first_;

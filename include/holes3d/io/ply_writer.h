@@ -15,19 +15,24 @@ namespace holes3d {
 class Ply_writer
 {
 public:
+  /// The PLY scalar types it writes (float, uchar, int).
   enum class Type { float32, uint8, int32 };
+  /// One property of the vertex element.
   struct Property
   {
-    std::string name;
-    Type type;
+    std::string name; ///< as in the header
+    Type type;        ///< its scalar type
   };
 
   /// The header: `comments` (one line each, no newlines), `vertices` rows of `properties`.
   Ply_writer(std::size_t vertices, const std::vector<std::string>& comments,
              std::vector<Property> properties);
 
+  /// The next value, of a `float32` property. \throws std::logic_error if it is not one.
   void add_float(float value);
+  /// The next value, of a `uint8` property. \throws std::logic_error if it is not one.
   void add_uint8(std::uint8_t value);
+  /// The next value, of an `int32` property. \throws std::logic_error if it is not one.
   void add_int32(std::int32_t value);
 
   /// The whole file. \throws std::logic_error unless exactly `vertices` rows were added.

@@ -17,8 +17,11 @@ namespace holes3d {
 class Input_error : public std::runtime_error
 {
 public:
+  /// what() is "path: detail".
   Input_error(const std::string& path, const std::string& detail);
+  /// The file.
   const std::string& path() const { return path_; }
+  /// What is wrong with it.
   const std::string& detail() const { return detail_; }
 
 private:
@@ -48,8 +51,8 @@ Point_coordinates read_points(const std::string& path);
 /// normalised, not oriented).
 struct Point_cloud
 {
-  Point_coordinates points;
-  std::optional<Normal_vectors> normals;
+  Point_coordinates points;              ///< in file order
+  std::optional<Normal_vectors> normals; ///< one per point, when the file has them
 };
 
 /// As read_points, and the normals the file gives: the PLY vertex properties nx, ny, nz (float
