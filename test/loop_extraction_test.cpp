@@ -1,5 +1,7 @@
 // Breadth-first loop search and loop extraction (thesis "Boundary Loop Extraction") on
-// hand-built boundary graphs: rings with dangling trees, acyclic components, isolated points.
+// hand-built boundary graphs: rings with dangling trees, acyclic components, isolated points;
+// the chains and notches of borders that close no hole.
+#include <holes3d/core/border_chains.h>
 #include <holes3d/core/boundary_graph.h>
 #include <holes3d/core/loop_extraction.h>
 
@@ -214,4 +216,72 @@ TEST_CASE("extract_open_chains: the longest path of each long enough component",
   CHECK(all[1][1] == 30);
   CHECK(extract_open_chains(graph, 11).empty());
   CHECK(extract_open_chains(Boundary_graph(), 1).empty());
+}
+
+TEST_CASE("extract_chain_cover: every long branch of a border, no twig, no noise cluster",
+          "[loops]")
+{
+  // A border band: a trunk 0..19 with a long branch 5-40-41-...-47 (8 vertices) and a twig
+  // 10-60-61; a bushy star around 70 (longest path 3 vertices).
+  std::vector<Edge> edges;
+  for (Point_id p = 0; p < 19; ++p)
+    edges.emplace_back(p, p + 1);
+  edges.emplace_back(5, 40);
+  for (Point_id p = 40; p < 47; ++p)
+    edges.emplace_back(p, p + 1);
+  edges.emplace_back(10, 60);
+  edges.emplace_back(60, 61);
+  for (Point_id p = 71; p < 79; ++p)
+    edges.emplace_back(70, p);
+  const Boundary_graph graph = make_graph(80, edges);
+
+  const std::vector<std::vector<Point_id>> chains = extract_chain_cover(graph, 5);
+  std::set<Point_id> covered;
+  for (const std::vector<Point_id>& chain : chains) {
+    CHECK(chain.size() >= 5);
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+      const auto row = graph.neighbors(chain[i]);
+      CHECK(std::find(row.begin(), row.end(), chain[i + 1]) != row.end());
+    }
+    for (Point_id p : chain)
+      CHECK(covered.insert(p).second); // chains are disjoint
+  }
+  for (Point_id p = 0; p < 20; ++p)
+    CHECK(covered.count(p) == 1);
+  for (Point_id p = 40; p < 48; ++p)
+    CHECK(covered.count(p) == 1);
+  CHECK(covered.count(60) == 0);
+  CHECK(covered.count(61) == 0);
+  CHECK(covered.count(70) == 0);
+  // The longest-path rule keeps the first path of the band only.
+  const std::vector<std::vector<Point_id>> open = extract_open_chains(graph, 5);
+  REQUIRE(open.size() == 1);
+  CHECK(open[0].size() < covered.size());
+  CHECK(extract_chain_cover(Boundary_graph(), 1).empty());
+}
+
+TEST_CASE("is_border_notch: a short loop on a long border's component, not a rim of its own",
+          "[loops]")
+{
+  // A long border: ring 0..39; a separate rim: ring 50..59.
+  std::vector<Edge> edges;
+  std::vector<Point_id> border(40), rim(10);
+  for (Point_id p = 0; p < 40; ++p)
+    border[p] = p;
+  for (Point_id p = 0; p < 10; ++p)
+    rim[p] = 50 + p;
+  add_ring(edges, border);
+  add_ring(edges, rim);
+  const Boundary_graph graph = make_graph(60, edges);
+  const Boundary_components components(graph);
+  CHECK(components.size(components.main_component(border)) == 40);
+  CHECK(components.main_component({41, 42}) == components.none());
+
+  const std::vector<Point_id> notch = {3, 4, 5};
+  CHECK(is_border_notch(notch, components, 0.1));
+  CHECK_FALSE(is_border_notch(notch, components, 0.05));
+  CHECK_FALSE(is_border_notch(notch, components, 0));
+  const std::vector<Point_id> half_rim = {50, 51, 52, 53, 54};
+  CHECK_FALSE(is_border_notch(half_rim, components, 0.1));
+  CHECK_FALSE(is_border_notch(border, components, 0.1));
 }

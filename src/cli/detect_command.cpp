@@ -28,6 +28,7 @@ const std::vector<Detection_method> methods = {
 const std::vector<Surface_rule> surface_rules = {Surface_rule::not_physical,
                                                  Surface_rule::parallel_chain};
 const std::vector<Hole_plane> hole_planes = {Hole_plane::opening, Hole_plane::boundary};
+const std::vector<Chain_rule> chain_rules = {Chain_rule::chain_cover, Chain_rule::longest_path};
 const std::vector<Boundary_kind> boundary_kinds = {Boundary_kind::tightest, Boundary_kind::minimal,
                                                    Boundary_kind::search,
                                                    Boundary_kind::constricted};
@@ -106,6 +107,20 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
                    "reported boundary's own, as in the thesis) (default: opening)")
       ->type_name("opening|boundary");
   detect
+      ->add_option("--chain-rule", arguments.chain_rule,
+                   "Which boundary-graph paths that close no loop give boundary points (a "
+                   "broken border): chain_cover (every long branch, length scaled by the "
+                   "sampling irregularity) or longest_path (each component's longest path, as "
+                   "before issue 12) (default: chain_cover)")
+      ->type_name("chain_cover|longest_path");
+  detect
+      ->add_option("--notch-fraction", arguments.notch_fraction,
+                   "A candidate hole lying on a boundary-graph component more than 1 / F times "
+                   "its size is a notch of a longer border, not a hole; 0 turns the test off, "
+                   "in [0, 1] (default: " +
+                       format(defaults.notch_fraction) + ")")
+      ->type_name("F");
+  detect
       ->add_option("--svg", arguments.svg,
                    "Also write a picture of the result: the cloud seen along its smallest "
                    "principal axis, the loops coloured by type, a legend (written atomically)")
@@ -139,6 +154,10 @@ void run_detect_command(const Detect_arguments& arguments)
         parse_enum("--surface-rule", arguments.surface_rule, surface_rules);
   if (!arguments.hole_plane.empty())
     options.hole_plane = parse_enum("--hole-plane", arguments.hole_plane, hole_planes);
+  if (!arguments.chain_rule.empty())
+    options.chain_rule = parse_enum("--chain-rule", arguments.chain_rule, chain_rules);
+  if (!arguments.notch_fraction.empty())
+    options.notch_fraction = parse_fraction("--notch-fraction", arguments.notch_fraction);
 
   const Thread_limit threads(cloud_options.threads);
   const Execution execution = cloud_options.execution();

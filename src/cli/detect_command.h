@@ -20,6 +20,8 @@ struct Detect_arguments
   std::string boundary;
   std::string surface_rule;
   std::string hole_plane;
+  std::string chain_rule;
+  std::string notch_fraction;
   /// Also an SVG picture of the result (empty: none).
   std::string svg;
   bool estimate_normals = false;

@@ -52,7 +52,10 @@ Json options_json(const Detection_options& options)
   json["outer_occupancy"] = options.outer_occupancy;
   json["min_hole_radius_factor"] = options.min_hole_radius_factor;
   json["rimless_min_radius_factor"] = options.rimless_min_radius_factor;
+  json["chain_rule"] = to_string(options.chain_rule);
+  json["chain_cover_factor"] = options.chain_cover_factor;
   json["open_chain_factor"] = options.open_chain_factor;
+  json["notch_fraction"] = options.notch_fraction;
   return json;
 }
 

@@ -3,6 +3,7 @@
 #include <holes3d/core/boundary_graph.h>
 #include <holes3d/core/loop_extraction.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace holes3d::internal {
@@ -22,11 +23,26 @@ std::vector<Point_id> unique_in_order(const std::vector<Point_id>& ids, std::siz
   return result;
 }
 
+/// The paths of `graph` that close no loop, by options.chain_rule. A cover's chain is never
+/// shorter than the shortest loop the graph may close (a regular sampling, irregularity near 0,
+/// would otherwise keep every path).
+std::vector<std::vector<Point_id>>
+border_chains(const Boundary_graph& graph, const Detection_options& options, double irregularity)
+{
+  const bool cover = options.chain_rule == Chain_rule::chain_cover;
+  const double factor =
+      cover ? std::max(1.0, options.chain_cover_factor * irregularity) : options.open_chain_factor;
+  const auto vertices =
+      static_cast<std::size_t>(std::ceil(factor * double(graph.minimum_loop_edges())));
+  return cover ? extract_chain_cover(graph, vertices) : extract_open_chains(graph, vertices);
+}
+
 } // namespace
 
 Boundary_loops find_boundary_loops(const Point_coordinates& points,
                                    const std::vector<Boundary_criteria>& criteria,
                                    const Boundary_candidates& candidates, double epsilon,
+                                   double irregularity,
                                    const std::vector<Topological_boundary>& cycles,
                                    const Detection_options& options, Stage_clock& clock,
                                    double fraction, double share)
@@ -37,9 +53,8 @@ Boundary_loops find_boundary_loops(const Point_coordinates& points,
   const Boundary_graph graph =
       build_boundary_graph(points, criteria, candidates, epsilon, options.graph);
   result.graph_edges = graph.edges().size();
-  result.open_chains = extract_open_chains(
-      graph, static_cast<std::size_t>(
-                 std::ceil(options.open_chain_factor * double(graph.minimum_loop_edges()))));
+  result.open_chains = border_chains(graph, options, irregularity);
+  result.components = Boundary_components(graph);
 
   if (!clock.start("loops", fraction + 0.5 * share))
     return result;

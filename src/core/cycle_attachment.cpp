@@ -84,7 +84,9 @@ std::size_t count_candidates(const std::vector<Point_id>& loop,
 void attach_cycles(std::vector<Detected_loop>& loops,
                    const std::vector<Topological_boundary>& cycles, const Point_coordinates& points,
                    const Neighborhood_graph& graph, const Boundary_candidates& candidates,
-                   const Detection_options& options, Loop_judge& judge)
+                   const Detection_options& options, Loop_judge& judge,
+                   const Boundary_components& components,
+                   std::vector<std::vector<Point_id>>& notches)
 {
   std::vector<std::int32_t> loop_at(points.size(), no_loop);
   for (std::size_t h = 0; h < loops.size(); ++h)
@@ -111,6 +113,10 @@ void attach_cycles(std::vector<Detected_loop>& loops,
     if (hole.rimless &&
         hole.minimal->metrics.empty_radius < options.rimless_min_radius_factor * spacing_here)
       continue;
+    if (!hole.rimless && is_border_notch(cycle.constricted, components, options.notch_fraction)) {
+      notches.push_back(cycle.constricted);
+      continue;
+    }
     for (Point_id p : cycle.minimal)
       loop_at[p] = static_cast<std::int32_t>(loops.size());
     loops.push_back(std::move(hole));

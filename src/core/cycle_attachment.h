@@ -6,6 +6,7 @@
 
 #include "loop_judgement.h"
 
+#include <holes3d/core/border_chains.h>
 #include <holes3d/core/detection.h>
 #include <holes3d/core/topological_boundary.h>
 
@@ -20,11 +21,14 @@ namespace holes3d::internal {
 /// the border and gives nothing. A cycle no loop takes is a hole when it surrounds a gap (the
 /// judge) and either most of its constricted cycle's vertices are candidates (a rim the graph
 /// did not close) or, rimless, its empty radius reaches rimless_min_radius_factor local
-/// spacings (thesis Fig. 3-6).
+/// spacings (thesis Fig. 3-6). A hole with a rim that is a notch of a longer border
+/// (is_border_notch) is none: its constricted cycle is appended to `notches`.
 void attach_cycles(std::vector<Detected_loop>& loops,
                    const std::vector<Topological_boundary>& cycles, const Point_coordinates& points,
                    const Neighborhood_graph& graph, const Boundary_candidates& candidates,
-                   const Detection_options& options, Loop_judge& judge);
+                   const Detection_options& options, Loop_judge& judge,
+                   const Boundary_components& components,
+                   std::vector<std::vector<Point_id>>& notches);
 
 /// Detection_method::topological: one loop per cycle that the judge does not drop, with its
 /// minimal and constricted boundaries; `outer` or `unknown`.

@@ -45,6 +45,17 @@ const char* to_string(Hole_plane plane)
   return "?";
 }
 
+const char* to_string(Chain_rule rule)
+{
+  switch (rule) {
+  case Chain_rule::chain_cover:
+    return "chain_cover";
+  case Chain_rule::longest_path:
+    return "longest_path";
+  }
+  return "?";
+}
+
 void check_detection_options(const Detection_options& options, const char* function)
 {
   const auto check = [function](bool valid, const char* name, const char* range, double value) {
@@ -56,10 +67,13 @@ void check_detection_options(const Detection_options& options, const char* funct
         options.threshold);
   check(options.outer_occupancy >= 0 && options.outer_occupancy <= 1, "outer_occupancy",
         "in [0, 1]", options.outer_occupancy);
+  check(options.notch_fraction >= 0 && options.notch_fraction <= 1, "notch_fraction", "in [0, 1]",
+        options.notch_fraction);
   for (const auto& [value, name] :
        {std::pair{options.min_hole_radius_factor, "min_hole_radius_factor"},
         std::pair{options.rimless_min_radius_factor, "rimless_min_radius_factor"},
-        std::pair{options.open_chain_factor, "open_chain_factor"}})
+        std::pair{options.open_chain_factor, "open_chain_factor"},
+        std::pair{options.chain_cover_factor, "chain_cover_factor"}})
     check(std::isfinite(value) && value >= 0, name, "finite and >= 0", value);
 }
 

@@ -95,22 +95,28 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
 
   internal::Loop_judge judge(points, neighborhood.graph, per_point.criteria, spacing, epsilon,
                              diagnostics.sampling_irregularity, options);
+  std::size_t broken_chains = 0;
   if (options.method == Detection_method::topological) {
     if (!clock.start("metrics", 0.85))
       return cancelled(detection, clock);
     detection.loops = internal::loops_from_cycles(topology.cycles, judge);
   } else {
-    internal::Boundary_loops found =
-        internal::find_boundary_loops(points, per_point.criteria, per_point.candidates, epsilon,
-                                      topology.cycles, options, clock, 0.85, 0.06);
+    internal::Boundary_loops found = internal::find_boundary_loops(
+        points, per_point.criteria, per_point.candidates, epsilon,
+        diagnostics.sampling_irregularity, topology.cycles, options, clock, 0.85, 0.06);
     if (!found.completed || !clock.start("metrics", 0.91))
       return cancelled(detection, clock);
     diagnostics.boundary_graph_edges = found.graph_edges;
     diagnostics.searches = found.searches;
     detection.open_chains = std::move(found.open_chains);
-    detection.loops = internal::group_boundary_loops(found.loops, judge, points.size());
+    detection.loops =
+        internal::group_boundary_loops(found.loops, judge, points.size(), found.components,
+                                       options.notch_fraction, detection.open_chains);
     internal::attach_cycles(detection.loops, topology.cycles, points, neighborhood.graph,
-                            per_point.candidates, options, judge);
+                            per_point.candidates, options, judge, found.components,
+                            detection.open_chains);
+    broken_chains =
+        internal::count_broken_chains(detection.open_chains, detection.loops, found.components);
   }
 
   if (!detection.loops.empty() && !clock.start("classification", 0.97))
@@ -122,7 +128,8 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
   per_point.boundary_points =
       internal::reported_boundary_points(detection.loops, detection.open_chains, points,
                                          neighborhood.graph, per_point.candidates, spacing);
-  diagnostics.warnings = internal::detection_warnings(detection, points, neighborhood.graph);
+  diagnostics.warnings =
+      internal::detection_warnings(detection, points, neighborhood.graph, broken_chains);
   clock.stop();
   return detection;
 }

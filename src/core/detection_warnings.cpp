@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 namespace holes3d::internal {
@@ -26,7 +27,8 @@ std::string count_of(std::size_t count, const char* singular, const char* plural
 
 std::vector<std::string> detection_warnings(const Detection& detection,
                                             const Point_coordinates& points,
-                                            const Neighborhood_graph& graph)
+                                            const Neighborhood_graph& graph,
+                                            std::size_t broken_chains)
 {
   const Detection_diagnostics& diagnostics = detection.diagnostics;
   std::vector<std::string> warnings;
@@ -45,10 +47,9 @@ std::vector<std::string> detection_warnings(const Detection& detection,
   if (diagnostics.betti_0 && *diagnostics.betti_0 > 1)
     warnings.push_back("the cloud falls into " + std::to_string(*diagnostics.betti_0) +
                        " pieces at the radius: holes are found in each piece, none between them");
-  if (!detection.open_chains.empty())
-    warnings.push_back(
-        count_of(detection.open_chains.size(), "boundary chain closes", "boundary chains close") +
-        " no loop (a broken border): reported as boundary points, not as holes");
+  if (broken_chains > 0)
+    warnings.push_back(count_of(broken_chains, "boundary chain closes", "boundary chains close") +
+                       " no loop (a broken border): reported as boundary points, not as holes");
   for (std::size_t h = 0; h < detection.loops.size(); ++h) {
     const Detected_loop& loop = detection.loops[h];
     if (!loop.boundary().metrics.closed)
@@ -62,6 +63,21 @@ std::vector<std::string> detection_warnings(const Detection& detection,
                          fixed(loop.classification.parallel_fraction, 2) + " of its points)");
   }
   return warnings;
+}
+
+std::size_t count_broken_chains(const std::vector<std::vector<Point_id>>& open_chains,
+                                const std::vector<Detected_loop>& loops,
+                                const Boundary_components& components)
+{
+  std::vector<char> carries_loop(components.none() + 1, 0);
+  for (const Detected_loop& loop : loops)
+    for (const std::optional<Loop_boundary>* boundary : {&loop.search, &loop.minimal})
+      if (*boundary)
+        carries_loop[components.main_component((*boundary)->vertices)] = 1;
+  std::size_t broken = 0;
+  for (const std::vector<Point_id>& chain : open_chains)
+    broken += !carries_loop[components.main_component(chain)];
+  return broken;
 }
 
 } // namespace holes3d::internal

@@ -45,7 +45,10 @@ std::vector<std::size_t> group_overlapping(const std::vector<Loop_boundary>& bou
 } // namespace
 
 std::vector<Detected_loop> group_boundary_loops(const std::vector<std::vector<Point_id>>& loops,
-                                                Loop_judge& judge, std::size_t number_of_points)
+                                                Loop_judge& judge, std::size_t number_of_points,
+                                                const Boundary_components& components,
+                                                double notch_fraction,
+                                                std::vector<std::vector<Point_id>>& notches)
 {
   std::vector<Loop_boundary> measured;
   std::vector<Loop_verdict> verdicts;
@@ -54,6 +57,11 @@ std::vector<Detected_loop> group_boundary_loops(const std::vector<std::vector<Po
     const Loop_verdict verdict = judge.judge(boundary.metrics, judge.local_spacing(loop));
     if (verdict == Loop_verdict::no_gap)
       continue;
+    if (verdict == Loop_verdict::hole &&
+        is_border_notch(boundary.vertices, components, notch_fraction)) {
+      notches.push_back(std::move(boundary.vertices));
+      continue;
+    }
     measured.push_back(std::move(boundary));
     verdicts.push_back(verdict);
   }

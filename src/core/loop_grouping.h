@@ -4,6 +4,7 @@
 
 #include "loop_judgement.h"
 
+#include <holes3d/core/border_chains.h>
 #include <holes3d/core/detection.h>
 
 #include <vector>
@@ -15,8 +16,13 @@ namespace holes3d::internal {
 /// groups' first loops, whose `search` boundary is the group's closed loop around the widest
 /// gap (of outer borders: the largest area), so a loop cutting across part of the rim never
 /// stands for the hole. Its type is `outer` or, for a hole, `unknown` (not classified yet).
+/// A loop judged a hole that is a notch of a longer border (is_border_notch with
+/// `notch_fraction`) is no hole either: it is appended to `notches` (boundary points).
 std::vector<Detected_loop> group_boundary_loops(const std::vector<std::vector<Point_id>>& loops,
-                                                Loop_judge& judge, std::size_t number_of_points);
+                                                Loop_judge& judge, std::size_t number_of_points,
+                                                const Boundary_components& components,
+                                                double notch_fraction,
+                                                std::vector<std::vector<Point_id>>& notches);
 
 } // namespace holes3d::internal
 

@@ -300,7 +300,8 @@ problems += ["report.json: no " + k for k in keys if k not in report]
 # Every field the structs document (Detection_options, Detection_diagnostics, Loop_metrics).
 option_keys = ["neighborhood", "criteria", "threshold", "graph", "method", "boundary",
                "reduction", "hole_classification", "hole_plane", "outer_occupancy",
-               "min_hole_radius_factor", "rimless_min_radius_factor", "open_chain_factor"]
+               "min_hole_radius_factor", "rimless_min_radius_factor", "chain_rule",
+               "chain_cover_factor", "open_chain_factor", "notch_fraction"]
 diagnostic_keys = ["scale", "sampling_irregularity", "betti_0", "betti_1", "graph_edges",
                    "boundary_graph_edges", "searches", "candidates", "boundary_points",
                    "open_chains", "warnings"]
@@ -370,6 +371,10 @@ expect_error "detect: bad --surface-rule" "--surface-rule: must be one of not_ph
   detect "$good" --surface-rule flat
 expect_error "detect: bad --hole-plane" "--hole-plane: must be one of opening, boundary; got 'tilted'" \
   detect "$good" --hole-plane tilted
+expect_error "detect: bad --chain-rule" "--chain-rule: must be one of chain_cover, longest_path; got 'all'" \
+  detect "$good" --chain-rule all
+expect_error "detect: --notch-fraction above 1" "--notch-fraction: must be between 0 and 1, got '2'" \
+  detect "$good" --notch-fraction 2
 expect_error "detect: bad --boundary" "--boundary: must be one of tightest, minimal, search, constricted; got 'loose'" \
   detect "$good" --boundary loose
 expect_error "detect: --threshold above 1" "--threshold: must be between 0 and 1, got '1.5'" \
@@ -439,7 +444,7 @@ else
   if [ "$same" = yes ]; then pass "detect: --threads 1 writes the same files"; else fail "detect: --threads 1" "$same"; fi
 fi
 
-run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain --hole-plane boundary
+run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain --hole-plane boundary --chain-rule longest_path --notch-fraction 0
 if [ "$rc" -ne 0 ]; then
   fail "detect: options" "exit code $rc: $(head -c 600 "$tmp/err")"
 else
@@ -452,10 +457,12 @@ got = {"method": o["method"], "boundary": o["boundary"], "threshold": o["thresho
        "default_radius": d["default_radius"], "betti_0": d["diagnostics"]["betti_0"],
        "betti_1": d["diagnostics"]["betti_1"],
        "surface_rule": o["hole_classification"]["surface_rule"], "hole_plane": o["hole_plane"],
+       "chain_rule": o["chain_rule"], "notch_fraction": o["notch_fraction"],
        "warnings": isinstance(d["diagnostics"]["warnings"], list)}
 want = {"method": "feature", "boundary": "search", "threshold": 0.25, "radius": 2.2, "k": 8,
         "default_radius": False, "betti_0": None, "betti_1": None,
-        "surface_rule": "parallel_chain", "hole_plane": "boundary", "warnings": True}
+        "surface_rule": "parallel_chain", "hole_plane": "boundary", "chain_rule": "longest_path",
+        "notch_fraction": 0, "warnings": True}
 bad = {k: got[k] for k, v in want.items() if got[k] != v}
 bad.update({"chosen": h["chosen"] for h in d["loops"] if h["chosen"] != "search"})
 print("ok" if not bad else json.dumps(bad))
@@ -586,9 +593,10 @@ expect_betti "identical points, --radius 1: betti betti_0 = 1, betti_1 = 0, a wa
 expect_detect "identical points, --radius 1: detect finds no loop" \
   "(loops or boundary) and 'loops %s' % loops" detect "$in/identical.xyz" --radius 1 -q --out "$in/d_identical"
 
-# Collinear points: connected, no loop.
+# Collinear points: connected, no loop. (The chain cover reports the line itself as an open
+# boundary chain: every point of it has the max-angle gap of a border.)
 expect_betti "collinear: betti betti_0 = 1, betti_1 = 0" 1 0 '^$' "$in/collinear.xyz" -q
-expect_detect "collinear: detect finds no loop" "(loops or boundary) and 'loops %s' % loops" \
+expect_detect "collinear: detect finds no loop" "loops and 'loops %s' % loops" \
   detect "$in/collinear.xyz" -q --out "$in/d_collinear"
 
 # An exact 30 x 30 grid (ids i * 30 + j): every distance ties; one outer loop on the border.

@@ -110,8 +110,8 @@ struct Detection
   /// Holes and outer borders, in a deterministic order (by smallest vertex of the reported
   /// boundary).
   std::vector<Detected_loop> loops;
-  /// Boundary chains that close no loop (see open_chain_factor): their vertices are boundary
-  /// points.
+  /// Boundary chains that close no loop (see Detection_options::chain_rule) and notches of
+  /// longer borders (see notch_fraction): their vertices are boundary points, not loops.
   std::vector<std::vector<Point_id>> open_chains;
   /// Normals, probabilities, candidates, boundary points, loop of each point.
   Point_results per_point;

@@ -42,12 +42,23 @@ enum class Hole_plane {
   opening
 };
 
+/// Which boundary-graph paths give boundary points besides the loops (open chains).
+enum class Chain_rule {
+  /// A greedy cover of each component by long paths: every long branch of a broken border
+  /// (extract_chain_cover).
+  chain_cover,
+  /// The longest path of each long enough component (before issue 12; extract_open_chains).
+  longest_path
+};
+
 /// The option's name, as the command line and report.json spell it ("combined", ...).
 const char* to_string(Detection_method method);
 /// The option's name ("tightest", "minimal", "search", "constricted").
 const char* to_string(Boundary_kind kind);
 /// The option's name ("boundary", "opening").
 const char* to_string(Hole_plane plane);
+/// The option's name ("chain_cover", "longest_path").
+const char* to_string(Chain_rule rule);
 
 /// The options of the whole detection. Defaults differ from ALGORITHMS.md sections 0 and 4
 /// where the data say so (doc/design.md, figures in doc/benchmarks.md): k = 24 and Gaussian
@@ -84,10 +95,21 @@ struct Detection_options
   /// sampled handle) when its empty radius is at least this many local spacings; narrower ones
   /// are gaps of the sampling that the features do not confirm.
   double rimless_min_radius_factor = 2;
-  /// A boundary-graph component that closes no loop still gives boundary points when its
-  /// longest path has at least this many times the loop-length rule's minimum of vertices
-  /// (a scan border broken on a grazing stretch); noise clusters are bushy, not long.
+  /// Which boundary-graph paths that close no loop still give boundary points (a scan border
+  /// broken on grazing stretches); noise clusters are bushy, not long.
+  Chain_rule chain_rule = Chain_rule::chain_cover;
+  /// `chain_cover`: every path of the greedy cover with at least this factor x the sampling
+  /// irregularity (at least 1) x the loop-length rule's minimum of vertices. Noise strands grow
+  /// with the irregularity (uniform random sampling about 0.45: 2.3 x the minimum; range scans
+  /// about 0.18: 0.9 x).
+  double chain_cover_factor = 5;
+  /// `longest_path`: a component's longest path, when it has at least this many times the
+  /// loop-length rule's minimum of vertices.
   double open_chain_factor = 8;
+  /// A candidate hole lying mostly on a boundary-graph component with more than 1 /
+  /// notch_fraction times its vertices is a notch of a longer border (is_border_notch): no
+  /// hole, its vertices are boundary points. 0: off (before issue 12).
+  double notch_fraction = 0.1;
 };
 
 /// \throws std::invalid_argument naming `function` and the option when a value is out of range

@@ -54,15 +54,6 @@ Loop_extraction extract_loops(const Boundary_graph& graph);
 /// included.
 std::vector<std::vector<Point_id>> extract_fundamental_loops(const Boundary_graph& graph);
 
-/// Per connected component of the graph, a longest path by double breadth-first search (from
-/// its smallest vertex to a farthest vertex u, then from u to a farthest v; exact on trees,
-/// ties by the last reached): the path from v back to u, kept when it has at least
-/// `minimum_path_vertices` vertices. In component order (by smallest
-/// vertex). A scan border whose classification breaks on a grazing stretch leaves such open
-/// chains: boundary points, though no loop closes.
-std::vector<std::vector<Point_id>> extract_open_chains(const Boundary_graph& graph,
-                                                       std::size_t minimum_path_vertices);
-
 } // namespace holes3d
 
 #endif // HOLES3D_CORE_LOOP_EXTRACTION_H
