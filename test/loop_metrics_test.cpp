@@ -237,3 +237,21 @@ TEST_CASE("measure_loop: rejects bad arguments", "[loops]")
                     std::invalid_argument);
   }
 }
+
+TEST_CASE("measure_loop: a long thin loop has a bounded occupancy grid", "[loops][issue15]")
+{
+  // Issue 15's fuzz finding: the grid's cell came from the bounding box's area, so a loop 1e22
+  // long and at most 1 wide asked for ~1e22 cells on one axis (undefined behaviour, then an
+  // allocation of that many cells).
+  for (const double width : {1.0, 0.0}) {
+    CAPTURE(width);
+    const Point_coordinates points = {{0, 0, 0}, {1e22, 0, 0}, {1e22, width, 0}, {0, width, 0},
+                                      {5e21, 0, 0}};
+    const std::vector<double> probabilities(points.size(), 1);
+    const Loop_metrics metrics = measure_loop(points, no_edges(points.size()), probabilities,
+                                              {0, 4, 1, 2, 3}, 1, 1e30);
+    CHECK(metrics.length == Approx(2e22 + 2 * width));
+    CHECK(metrics.interior_occupancy >= 0);
+    CHECK(metrics.interior_occupancy <= 1);
+  }
+}

@@ -74,6 +74,9 @@ void install_interruption_handlers()
   sigaddset(&action.sa_mask, SIGTERM);
   ::sigaction(SIGINT, &action, nullptr);
   ::sigaction(SIGTERM, &action, nullptr);
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which the writer reports
+  // and cleans up after, instead of killing the process among its temporaries.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 Removed_on_interruption::Removed_on_interruption(const std::string& path, Kind kind)

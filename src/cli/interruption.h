@@ -10,7 +10,8 @@
 
 namespace holes3d::cli {
 
-/// Installs the handlers (once, at the start of main).
+/// Installs the handlers (once, at the start of main), and ignores SIGXFSZ so that a write
+/// beyond the file-size limit fails like a full disk.
 void install_interruption_handlers();
 
 /// A path removed if the process is interrupted, until released: a file, or a directory

@@ -2,10 +2,16 @@
 
 #include "arguments.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace holes3d::cli {
 
@@ -38,6 +44,7 @@ Output_directory::Output_directory(std::string path, const std::vector<std::stri
   }
   // A constructor that throws runs no destructor: clean up here.
   try {
+    lock();
     for (const std::string& name : names_)
       files_.push_back(std::make_unique<Output_file>((fs::path(path_) / name).string()));
   } catch (...) {
@@ -50,6 +57,26 @@ Output_directory::~Output_directory()
 {
   if (!published_)
     discard();
+  if (lock_ >= 0)
+    ::close(lock_);
+}
+
+void Output_directory::lock()
+{
+  lock_ = ::open(path_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (lock_ < 0)
+    throw Usage_error(path_ + ": cannot open the output directory: " + std::strerror(errno));
+  if (::flock(lock_, LOCK_EX | LOCK_NB) == 0)
+    return;
+  const int error = errno;
+  if (error != EWOULDBLOCK)
+    throw Usage_error(path_ + ": cannot lock the output directory: " + std::strerror(error));
+  // The other run uses the directory now, even one this run created: it stays.
+  created_.clear();
+  created_removed_on_interruption_.clear();
+  throw Usage_error(path_ +
+                    ": another holes3d run is writing into this directory; wait until it ends "
+                    "or choose another --out");
 }
 
 void Output_directory::discard() noexcept

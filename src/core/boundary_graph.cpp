@@ -8,6 +8,7 @@
 // never a triangle beside it.
 #include <holes3d/core/boundary_graph.h>
 
+#include <holes3d/internal/clamped_index.h>
 #include <holes3d/internal/disjoint_sets.h>
 #include <holes3d/internal/vector_3.h>
 
@@ -162,11 +163,10 @@ Boundary_graph build_boundary_graph(const Point_coordinates& points,
   const double mean_length = eligible.empty() ? 0 : total_length / double(eligible.size());
   // No loop has 2^32 edges (32-bit point ids): the clamp keeps a radius far beyond the edge
   // lengths (a far outlier) from overflowing the conversion.
-  constexpr double edges_limit = 4294967296.0;
   const double minimum_edges =
       mean_length > 0 ? std::ceil(options.loop_length_factor * 2 * pi * epsilon / mean_length) : 0;
   const std::size_t minimum_loop_edges =
-      static_cast<std::size_t>(std::min(minimum_edges, edges_limit));
+      internal::clamped_index(minimum_edges, std::size_t(1) << 32);
   std::sort(eligible.begin(), eligible.end(), [](const Boundary_edge& a, const Boundary_edge& b) {
     return std::tie(a.total_weight, a.u, a.v) < std::tie(b.total_weight, b.u, b.v);
   });

@@ -9,6 +9,7 @@
 #include <holes3d/core/rips_complex_2.h>
 #include <holes3d/core/topological_boundary.h>
 
+#include <holes3d/internal/clamped_index.h>
 #include <holes3d/internal/disjoint_sets.h>
 #include <holes3d/internal/plane_projection.h>
 #include <holes3d/internal/vector_3.h>
@@ -468,8 +469,9 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
         points, detection.criteria, detection.classification, epsilon, options.graph);
     detection.boundary_graph_edges = graph.edges().size();
     detection.open_chains = extract_open_chains(
-        graph, static_cast<std::size_t>(
-                   std::ceil(options.open_chain_factor * double(graph.minimum_loop_edges()))));
+        graph, internal::clamped_index(
+                   std::ceil(options.open_chain_factor * double(graph.minimum_loop_edges())),
+                   std::numeric_limits<Point_id>::max()));
 
     stages.start("loops");
     std::vector<std::vector<Point_id>> loops;

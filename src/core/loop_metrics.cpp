@@ -1,6 +1,7 @@
 // Per-loop metrics (ALGORITHMS.md section 6) on the loop's least-squares plane.
 #include <holes3d/core/loop_metrics.h>
 
+#include <holes3d/internal/clamped_index.h>
 #include <holes3d/internal/plane_projection.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -43,17 +44,21 @@ double occupancy(const Polygon_2& polygon, const std::vector<Point_2>& vertices,
     y_min = std::min(y_min, v.y());
     y_max = std::max(y_max, v.y());
   }
-  constexpr double max_cells = 4e6;
+  constexpr std::size_t max_cells = 4000000;
   double cell = 2 * spacing;
-  const double area = (x_max - x_min) * (y_max - y_min);
+  const double width = x_max - x_min, height = y_max - y_min;
+  const double area = width * height;
   if (area / (cell * cell) > max_cells)
     cell = std::sqrt(area / max_cells);
-  const auto nx = static_cast<std::size_t>(std::floor((x_max - x_min) / cell)) + 1;
-  const auto ny = static_cast<std::size_t>(std::floor((y_max - y_min) / cell)) + 1;
+  // A long thin loop has a small area: each side is bounded too, so that there are at most
+  // 3 x max_cells + 1 cells.
+  cell = std::max({cell, width / max_cells, height / max_cells});
+  const std::size_t nx = internal::clamped_index(width / cell, max_cells) + 1;
+  const std::size_t ny = internal::clamped_index(height / cell, max_cells) + 1;
   std::vector<char> occupied(nx * ny, 0);
   for (const Point_2& q : interior) {
-    const auto ix = static_cast<std::size_t>(std::floor((q.x() - x_min) / cell));
-    const auto iy = static_cast<std::size_t>(std::floor((q.y() - y_min) / cell));
+    const std::size_t ix = internal::clamped_index((q.x() - x_min) / cell, nx);
+    const std::size_t iy = internal::clamped_index((q.y() - y_min) / cell, ny);
     if (ix < nx && iy < ny)
       occupied[iy * nx + ix] = 1;
   }

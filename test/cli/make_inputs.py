@@ -89,8 +89,9 @@ write("bad_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x
 write("no_end_header.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
       "property float y\nproperty float z\n")
 write("no_z.ply", ascii_ply(points[:3], props=xyz_float[:2], line=lambda p: "%r %r" % p[:2]))
-write("int_x.ply", ascii_ply(points[:3], props=[("int", "x"), ("float", "y"), ("float", "z")],
-                             line=lambda p: "1 %r %r" % p[1:]))
+write("list_x.ply", ascii_ply(points[:3], props=[("list uchar float", "x"), ("float", "y"),
+                                                  ("float", "z")],
+                              line=lambda p: "1 %r %r %r" % p))
 write("bad_format.ply", "ply\nformat binary_middle_endian 1.0\nelement vertex 3\n"
       "property float x\nproperty float y\nproperty float z\nend_header\n")
 write("property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n")
@@ -102,7 +103,7 @@ write("fewer_declared_ascii.ply", ascii_ply(points, count=n - 5))
 write("trailing_bytes.ply", full + b"\0\0\0\0")
 write("two_per_line.ply", ply_header("ascii", 4, xyz_float) + "0 0 0 1 0 0\n0 1 0 1 1 0\n")
 write("float_overflow.ply", ply_header("ascii", 3, xyz_float) + "0 0 0\n1e39 0 0\n0 1 0\n")
-write("short_line.ply", ply_header("ascii", 3, xyz_float) + "0 0 0\n1 0\n0 1 0\n")
+write("short_line.ply", ply_header("ascii", 3, xyz_float) + "0 0 0\n1.5 0.5\n0 1 0\n")
 garbage = bytes(rng.randrange(256) for _ in range(4096))
 write("garbage.ply", b"\x7fELF" + garbage)
 write("garbage.xyz", b"\x7fELF" + garbage)
@@ -121,7 +122,18 @@ write("two_points.ply", binary_ply(points[:2]))
 write("outlier.ply", binary_ply(points + [(1e6, 0.0, 0.0)]))
 write("comments_only.xyz", "# nothing here\n\n")
 write("bad_header.off", "PLY\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
-write("short.off", "OFF\n10 0 0\n0 0 0\n1 0 0\n0 1 0\n")
+write("short.off", "OFF\n5 0 0\n0.25 0.25 0.25\n1.25 0 0\n0 1.25 0\n")
+# Counts the bytes cannot hold are refused before anything is allocated (issue 15).
+write("huge.off", "OFF\n4000000000 0 0\n0 0 0\n1 0 0\n0 1 0\n")
+# The fuzz finding: a vertex element with a list of short count, one count negative.
+write("negative_list.ply",
+      ply_header("binary_little_endian", 8, xyz_float + [("float", a) for a in ("nx", "ny", "nz")] +
+                 [("uchar", "r.0"), ("list short int", "vertex__indices")]).encode("ascii") +
+      b"".join(struct.pack("<6fBh2i", v, 0, 1, 0, 0, 1, 7, -3 if v == 5 else 2, 0, 1)
+               for v in range(8)))
+# Three vertices, each with a list of 2e9 ints, in 200 bytes.
+write("huge_list.ply", ply_header("binary_little_endian", 3, xyz_float + [("list int int", "l")])
+      .encode("ascii") + b"".join(struct.pack("<3fi", v, 0, 0, 2000000000) for v in range(3)))
 write("nan.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 nan 0\n")
 write("not_a_dir", "plain file\n")
 

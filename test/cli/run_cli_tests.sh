@@ -87,8 +87,8 @@ expect_error "ply: unknown property type" "bad_type.ply: PLY header line 5: unkn
 expect_error "ply: no end_header" "no_end_header.ply: malformed PLY header: no 'end_header'" \
   betti "$in/no_end_header.ply"
 expect_error "ply: no z property" "no_z.ply: .*no 'z' property" betti "$in/no_z.ply"
-expect_error "ply: integer coordinates" "int_x.ply: PLY vertex property 'x' is of type int; only float and double" \
-  betti "$in/int_x.ply"
+expect_error "ply: list coordinates" "list_x.ply: PLY vertex property 'x' is a list; coordinates must be scalars" \
+  betti "$in/list_x.ply"
 expect_error "ply: unknown format" "bad_format.ply: PLY header line 2: unknown format 'binary_middle_endian'" \
   betti "$in/bad_format.ply"
 expect_error "ply: property before element" "property_first.ply: PLY header line 3: 'property' before any 'element'" \
@@ -103,29 +103,35 @@ expect_error "ply: ascii, fewer vertices declared" "fewer_declared_ascii.ply: li
   betti "$in/fewer_declared_ascii.ply"
 expect_error "ply: binary, trailing bytes" "trailing_bytes.ply: 4 bytes follow the $n declared vertices" \
   betti "$in/trailing_bytes.ply"
-expect_error "ply: ascii, two vertices per line" "two_per_line.ply: line 9: vertex 0: 6 values, the header declares fewer" \
+expect_error "ply: ascii, two vertices per line" "two_per_line.ply: vertex 0 \(line 9\): 6 values, the header declares fewer" \
   betti "$in/two_per_line.ply"
-expect_error "ply: ascii, short line" "short_line.ply: line 10: vertex 1: too few values" betti "$in/short_line.ply"
-expect_error "ply: ascii, float overflow" "float_overflow.ply: line 10: vertex 1: coordinate x is '1e39', out of the range of float" \
+expect_error "ply: ascii, short line" "short_line.ply: vertex 1 \(line 10\): too few values" betti "$in/short_line.ply"
+expect_error "ply: ascii, float overflow" "float_overflow.ply: vertex 1 \(line 10\): coordinate x is '1e39', out of the range of float" \
   betti "$in/float_overflow.ply"
 expect_error "ply: not a PLY file" "garbage.ply: not a PLY file: the first line is not 'ply'" betti "$in/garbage.ply"
-expect_error "ply: ascii NaN" "nan_ascii.ply: line 12: vertex 3: coordinate y is NaN" betti "$in/nan_ascii.ply"
-expect_error "ply: binary NaN" "nan_binary.ply: vertex 5: coordinate y is NaN" betti "$in/nan_binary.ply"
-expect_error "ply: binary Inf" "inf_binary.ply: vertex 7: coordinate x is infinite" betti "$in/inf_binary.ply"
+expect_error "ply: ascii NaN" "nan_ascii.ply: vertex 3 \(line 12\): coordinate y is NaN" betti "$in/nan_ascii.ply"
+expect_error "ply: binary NaN" "nan_binary.ply: vertex 5 \(byte 201\): coordinate y is NaN" betti "$in/nan_binary.ply"
+expect_error "ply: binary Inf" "inf_binary.ply: vertex 7 \(byte 225\): coordinate x is infinite" betti "$in/inf_binary.ply"
+expect_error "ply: negative list count" "negative_list.ply: vertex 5 \(byte [0-9]+\): list 'vertex__indices' has the count -3 \(short\); a count must be >= 0" \
+  detect "$in/negative_list.ply" --out "$in/bad_lists"
+expect_error "ply: list count beyond the file" "huge_list.ply: vertex 0 \(byte [0-9]+\): list 'l' declares 2000000000 items of 4 bytes \(int\), more than the [0-9]+ bytes left" \
+  detect "$in/huge_list.ply" --out "$in/bad_lists"
 expect_error "ply: 2 points" "two_points.ply: only 2 points; at least 3 are needed" betti "$in/two_points.ply"
 
 # ---------------------------------------------------------------- XYZ and OFF
 expect_error "xyz: NaN" "nan.xyz: point 1 \(line 2\): coordinate y is NaN" betti "$in/nan.xyz"
 expect_error "xyz: Inf" "inf.xyz: point 2 \(line 3\): coordinate z is infinite" betti "$in/inf.xyz"
-expect_error "xyz: word" "word.xyz: line 3: coordinate y of point 2: 'abc' is not a number" betti "$in/word.xyz"
-expect_error "xyz: four values" "four_values.xyz: line 3: expected 3 or 6 numbers" betti "$in/four_values.xyz"
+expect_error "xyz: word" "word.xyz: point 2 \(line 3\): coordinate y is 'abc', not a number" betti "$in/word.xyz"
+expect_error "xyz: four values" "four_values.xyz: point 2 \(line 3\): expected 3 or 6 numbers" betti "$in/four_values.xyz"
 expect_error "xyz: count line mismatch" "count_mismatch.xyz: the first line declares 5 points, the file holds 3" \
   betti "$in/count_mismatch.xyz"
-expect_error "xyz: binary garbage" "garbage.xyz: line 1: " betti "$in/garbage.xyz"
+expect_error "xyz: binary garbage" "garbage.xyz: point 0 \(line 1\): " betti "$in/garbage.xyz"
 expect_error "xyz: 2 points" "two_points.xyz: only 2 points; at least 3 are needed" betti "$in/two_points.xyz"
 expect_error "off: bad header" "bad_header.off: line 1: not an OFF file" betti "$in/bad_header.off"
-expect_error "off: fewer vertices" "short.off: the header declares 10 vertices, the file ends after 3" \
+expect_error "off: fewer vertices" "short.off: the header declares 5 vertices, the file ends after 3" \
   betti "$in/short.off"
+expect_error "off: a vertex count the file cannot hold" "huge.off: line 2: the header declares 4000000000 vertices, more than the 18 bytes after it can hold" \
+  betti "$in/huge.off"
 expect_error "off: NaN" "nan.off: vertex 2 \(line 5\): coordinate y is NaN" betti "$in/nan.off"
 
 # ---------------------------------------------------------------- parameters
@@ -473,9 +479,9 @@ for case in "empty.ply|the file is empty" \
   "truncated.ply|truncated binary PLY: the header declares $n vertices" \
   "more_declared_binary.ply|truncated binary PLY: the header declares $((n + 100)) vertices" \
   "more_declared_ascii.ply|the header declares $((n + 100)) vertices, the file ends after $n" \
-  "int_x.ply|PLY vertex property 'x' is of type int; only float and double" \
+  "list_x.ply|PLY vertex property 'x' is a list" \
   "garbage.ply|not a PLY file: the first line is not 'ply'" \
-  "nan_binary.ply|vertex 5: coordinate y is NaN" "inf_binary.ply|vertex 7: coordinate x is infinite" \
+  "nan_binary.ply|vertex 5 \\(byte 201\\): coordinate y is NaN" "inf_binary.ply|vertex 7 \\(byte 225\\): coordinate x is infinite" \
   "nan.xyz|point 1 \\(line 2\\): coordinate y is NaN" "inf.xyz|point 2 \\(line 3\\): coordinate z is infinite" "two_points.ply|only 2 points"; do
   file=${case%%|*}
   expect_error "detect: $file" "$file: ${case#*|}" detect "$in/$file" --out "$in/bad_detect/out"
@@ -699,6 +705,102 @@ else
 fi
 interrupt "cycles: SIGINT" INT 130 "$in/interrupt" cycles "$in/big.ply" -q --out "$in/interrupt/cycles.txt"
 if [ -z "$(ls "$in/interrupt" | grep cycles)" ]; then pass "cycles: SIGINT leaves no file"; else fail "cycles: SIGINT" "left $(ls "$in/interrupt")"; fi
+
+# ---------------------------------------------------------------- faults while writing
+# A write that fails (file-size limit, full disk) ends the run with exit 2 and its message; it
+# leaves no temporary, removes the directories it created, and an earlier result stays as it was.
+medium_n=$(python3 -c 'import sys; d=open(sys.argv[1],"rb").read(200).decode("latin1"); print(d.split("element vertex ")[1].split()[0])' "$in/medium.ply")
+mkdir -p "$in/fault"
+run detect "$good" -q --out "$in/fault/earlier"
+cp -r "$in/fault/earlier" "$in/fault/earlier.copy"
+# expect_write_failure NAME PATTERN DIR CREATED: rc, stderr, stdout of the run just made; DIR
+# holds the earlier result unchanged, or, when CREATED, does not exist.
+expect_write_failure() {
+  local name=$1 pattern=$2 dir=$3 created=$4
+  if [ "$rc" -ne 2 ] || ! grep -Eq -- "$pattern" "$tmp/err" || [ -s "$tmp/out" ]; then
+    fail "$name" "exit code $rc (2 expected): $(head -c 300 "$tmp/err")"
+  elif [ "$created" = created ] && [ -e "$dir" ]; then
+    fail "$name" "left $(ls -R "$dir" 2>&1 | head -c 300)"
+  elif [ "$created" != created ] && ! diff -r "$in/fault/earlier.copy" "$dir" >/dev/null; then
+    fail "$name" "the earlier result changed: $(ls -A "$dir")"
+  else
+    pass "$name"
+  fi
+}
+# ulimit -f counts 1024-byte blocks: points.ply of $medium_n points (24 bytes each) is larger.
+(ulimit -f 40 && exec "$bin" detect "$in/medium.ply" -q --out "$in/fault/earlier") >"$tmp/out" 2>"$tmp/err"
+rc=$?
+expect_write_failure "detect: ulimit -f 40 keeps the earlier result" "points.ply: write failed: File too large" "$in/fault/earlier" kept
+(ulimit -f 40 && exec "$bin" detect "$in/medium.ply" -q --out "$in/fault/new/sub") >"$tmp/out" 2>"$tmp/err"
+rc=$?
+expect_write_failure "detect: ulimit -f 40 removes the directories it created" "File too large" "$in/fault/new" created
+# A full disk: a small tmpfs in a private mount namespace (root, or an unprivileged user
+# namespace), holding a copy of the earlier result and a file filling the rest; where no tmpfs
+# can be mounted the case is reported as skipped.
+# small_disk MOUNT_POINT COMMAND...: runs COMMAND with the full tmpfs on MOUNT_POINT.
+# The runs below check their directory inside the namespace: rc + 100 when it is wrong.
+small_disk() {
+  local namespace=(unshare --mount)
+  [ "$(id -u)" -eq 0 ] || namespace=(unshare --mount --map-root-user)
+  "${namespace[@]}" sh -c 'm=$1; shift; mount -t tmpfs -o size=1m holes3d-test "$m" || exit 99
+    cp -r "$0" "$m/earlier" || exit 99
+    dd if=/dev/zero of="$m/filler" bs=4096 2>/dev/null
+    exec "$@"' "$in/fault/earlier.copy" "$@"
+}
+mkdir -p "$in/fault/disk"
+if small_disk "$in/fault/disk" true >/dev/null 2>&1; then
+  small_disk "$in/fault/disk" sh -c '"$0" detect "$1" -q --out "$2/earlier" >"$3/out" 2>"$3/err"; rc=$?; diff -r "$4" "$2/earlier" >/dev/null || rc=$((rc + 100)); exit "$rc"' \
+    "$bin" "$in/medium.ply" "$in/fault/disk" "$tmp" "$in/fault/earlier.copy"
+  rc=$?
+  expect_write_failure "detect: full disk keeps the earlier result" "write failed: No space left on device" "$in/fault/earlier" kept
+  small_disk "$in/fault/disk" sh -c '"$0" detect "$1" -q --out "$2/new/sub" >"$3/out" 2>"$3/err"; rc=$?; [ -e "$2/new" ] && rc=$((rc + 100)); exit "$rc"' \
+    "$bin" "$in/medium.ply" "$in/fault/disk" "$tmp"
+  rc=$?
+  expect_write_failure "detect: full disk removes the directories it created" "No space left on device" "$in/fault/none" created
+else
+  echo "SKIP detect: full disk: no tmpfs can be mounted here (needs root or user namespaces)"
+fi
+
+# ---------------------------------------------------------------- concurrent runs
+# Two runs writing one directory never mix their files: a second run is refused at once (exit 2,
+# the directory untouched) while the first holds it; the first lands whole.
+"$bin" detect "$in/medium.ply" -q --out "$in/race/held" >"$tmp/out_first" 2>"$tmp/err_first" &
+first=$!
+for i in $(seq 400); do
+  ls "$in/race/held"/*.tmp-* >/dev/null 2>&1 && break
+  sleep 0.02
+done
+expect_error "detect: a second run into a directory being written is refused" \
+  "$in/race/held: another holes3d run is writing into this directory" detect "$good" -q --out "$in/race/held"
+wait "$first"
+rc=$?
+check=$(check_detect_dir "$in/race/held" "$medium_n" "$(tail -n 1 "$tmp/out_first")")
+if [ "$rc" -eq 0 ] && [ "$check" = ok ]; then pass "detect: the first run lands whole"; else fail "detect: the first run" "rc $rc: $check $(head -c 300 "$tmp/err_first")"; fi
+# Started together, round after round: each run lands whole or is refused; the directory always
+# holds one run's complete set.
+race=ok
+for round in 1 2 3 4; do
+  "$bin" detect "$good" -q --out "$in/race/together" >"$tmp/out_a" 2>"$tmp/err_a" &
+  a=$!
+  "$bin" detect "$in/two_clusters.ply" -q --out "$in/race/together" >"$tmp/out_b" 2>"$tmp/err_b" &
+  b=$!
+  wait "$a"; rc_a=$?
+  wait "$b"; rc_b=$?
+  for who in a b; do
+    rc_who=$([ $who = a ] && echo $rc_a || echo $rc_b)
+    if [ "$rc_who" -ne 0 ] && { [ "$rc_who" -ne 2 ] || ! grep -q "another holes3d run is writing" "$tmp/err_$who"; }; then
+      race="round $round: run $who exit code $rc_who: $(head -c 200 "$tmp/err_$who")"
+    fi
+  done
+  cloud=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["cloud"])' "$in/race/together/report.json" 2>/dev/null)
+  if [ "$cloud" = "$good" ]; then
+    check=$(check_detect_dir "$in/race/together" "$n" "$(tail -n 1 "$tmp/out_a")")
+  else
+    check=$(check_detect_dir "$in/race/together" "$((2 * n))" "$(tail -n 1 "$tmp/out_b")")
+  fi
+  [ "$check" = ok ] || race="round $round: $check"
+done
+if [ "$race" = ok ]; then pass "detect: runs started together never mix their files"; else fail "detect: concurrent runs" "$race"; fi
 
 run --help
 if [ "$rc" -eq 0 ] && grep -q betti "$tmp/out" && grep -q cycles "$tmp/out" && grep -q detect "$tmp/out"; then pass "--help"; else fail "--help" "rc $rc"; fi

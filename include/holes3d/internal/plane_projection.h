@@ -6,6 +6,7 @@
 
 #include <holes3d/core/types.h>
 
+#include <holes3d/internal/clamped_index.h>
 #include <holes3d/internal/vector_3.h>
 
 #include <CGAL/Eigen_diagonalize_traits.h>
@@ -166,8 +167,7 @@ private:
   // Monotone in y, so an edge spanning y is registered in the slab of y.
   std::size_t slab(double y) const
   {
-    const double s = std::floor((y - y_min_) * scale_);
-    return s <= 0 ? 0 : std::min(slabs_ - 1, static_cast<std::size_t>(s));
+    return clamped_index((y - y_min_) * scale_, slabs_ - 1);
   }
 
   template <class Function>
