@@ -1,6 +1,7 @@
 // libFuzzer target: the bytes as a point cloud file of one format (HOLES3D_FUZZ_EXTENSION, with
 // the dot). An Input_error is the expected answer to bad bytes; a crash, a sanitizer report,
-// any other exception, or a cloud that breaks the readers' promises is a finding.
+// any other exception, an allocation beyond -malloc_limit_mb, or a cloud or an error that
+// breaks the readers' promises is a finding.
 #include <holes3d/io/read_point_cloud.h>
 
 #include <cmath>
@@ -58,6 +59,15 @@ void require(bool condition, const char* promise)
   }
 }
 
+// An error names the file and, when it gives a byte offset, one inside the file.
+void check_error(const holes3d::Input_error& error, const std::string& path, std::size_t size)
+{
+  require(error.path() == path, "an Input_error names the file");
+  require(std::string(error.what()) == path + ": " + error.detail(), "what() is path: detail");
+  const std::optional<std::uint64_t>& offset = error.location().byte_offset;
+  require(!offset || *offset <= size, "an error's byte offset lies in the file");
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
@@ -68,7 +78,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::optional<holes3d::Point_coordinates> points;
   try {
     points = holes3d::read_points(path);
-  } catch (const holes3d::Input_error&) {
+  } catch (const holes3d::Input_error& error) {
+    check_error(error, path, size);
   }
   try {
     const holes3d::Point_cloud cloud = holes3d::read_point_cloud(path);
@@ -83,7 +94,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         require(is_finite(n) && (n[0] != 0 || n[1] != 0 || n[2] != 0),
                 "normals are finite and not zero");
     }
-  } catch (const holes3d::Input_error&) {
+  } catch (const holes3d::Input_error& error) {
+    check_error(error, path, size);
   }
   return 0;
 }

@@ -122,11 +122,11 @@ TEST_CASE("read_point_cloud: PLY with some of nx ny nz is an Input_error", "[io]
 
 TEST_CASE("read_point_cloud: a PLY normal given as a list is refused", "[io]")
 {
-  const Temporary_file file("list_normals.ply",
-                            ply_header("ascii", 1,
-                                       {"float x", "float y", "float z", "float nx",
-                                        "list uchar float ny", "float nz"}) +
-                                "1 2 3 0 1 0 1\n");
+  const Temporary_file file(
+      "list_normals.ply",
+      ply_header("ascii", 1,
+                 {"float x", "float y", "float z", "float nx", "list uchar float ny", "float nz"}) +
+          "1 2 3 0 1 0 1\n");
   CHECK(error_of(file.path()) ==
         file.path() + ": PLY vertex property 'ny' is a list; normals must be scalars");
   CHECK(read_points(file.path()) == Point_coordinates{{1, 2, 3}});
@@ -164,8 +164,9 @@ TEST_CASE("read_point_cloud: XYZ mixing 3 and 6 columns is an Input_error", "[io
 {
   const Temporary_file file("mixed.xyz", "0 0 0 0 0 1\n1 1 1\n");
   CHECK(error_of(file.path()) ==
-        file.path() + ": point 1 (line 2): 3 values, the first point has 6 (normals must be given for "
-                      "every point or none)");
+        file.path() +
+            ": point 1 (line 2): 3 values, the first point has 6 (normals must be given for "
+            "every point or none)");
   CHECK(read_points(file.path()).size() == 2);
 }
 
@@ -199,8 +200,8 @@ TEST_CASE("read_point_cloud: NOFF normals, plain OFF none", "[io]")
 namespace {
 
 const std::vector<std::string> ply_type_names = {
-    "char",  "int8",   "uchar", "uint8",   "short",  "int16",   "ushort", "uint16",
-    "int",   "int32",  "uint",  "uint32",  "float",  "float32", "double", "float64"};
+    "char", "int8",  "uchar", "uint8",  "short", "int16",   "ushort", "uint16",
+    "int",  "int32", "uint",  "uint32", "float", "float32", "double", "float64"};
 
 std::size_t ply_size(const std::string& type)
 {
@@ -331,8 +332,7 @@ TEST_CASE("binary PLY: lists of every count and item type, both byte orders, are
       for (const std::string& item_type : ply_type_names) {
         CAPTURE(little, count_type, item_type);
         const std::string header =
-            std::string("ply\nformat ") +
-            (little ? "binary_little_endian" : "binary_big_endian") +
+            std::string("ply\nformat ") + (little ? "binary_little_endian" : "binary_big_endian") +
             " 1.0\nelement vertex 3\nproperty double x\nproperty list " + count_type + " " +
             item_type + " l\nproperty float y\nproperty " + item_type + " z\nend_header\n";
         Ply_data data(little);
@@ -343,7 +343,8 @@ TEST_CASE("binary PLY: lists of every count and item type, both byte orders, are
           data.value("float", -v).value(item_type, 10 * v);
         }
         const Temporary_file file("lists.ply", header + data.bytes());
-        CHECK(read_points(file.path()) == Point_coordinates{{0.5, 0, 0}, {1.5, -1, 10}, {2.5, -2, 20}});
+        CHECK(read_points(file.path()) ==
+              Point_coordinates{{0.5, 0, 0}, {1.5, -1, 10}, {2.5, -2, 20}});
       }
     }
 }
@@ -395,8 +396,7 @@ TEST_CASE("binary PLY: a row cut by the end of the file names the property", "[i
   CHECK(error.location().item == std::uint64_t(1));
 }
 
-TEST_CASE("PLY: elements before the vertex element are skipped, those after it never read",
-          "[io]")
+TEST_CASE("PLY: elements before the vertex element are skipped, those after it never read", "[io]")
 {
   for (const bool ascii : {true, false}) {
     CAPTURE(ascii);
@@ -432,11 +432,10 @@ TEST_CASE("PLY: coordinates and normals of every scalar type", "[io]")
        std::vector<std::string>{"ascii", "binary_little_endian", "binary_big_endian"})
     for (const std::string& type : ply_type_names) {
       CAPTURE(format, type);
-      const std::string header = "ply\nformat " + format +
-                                 " 1.0\nelement vertex 2\nproperty " + type + " x\nproperty " +
-                                 type + " y\nproperty " + type + " z\nproperty " + type +
-                                 " nx\nproperty " + type + " ny\nproperty " + type +
-                                 " nz\nend_header\n";
+      const std::string header = "ply\nformat " + format + " 1.0\nelement vertex 2\nproperty " +
+                                 type + " x\nproperty " + type + " y\nproperty " + type +
+                                 " z\nproperty " + type + " nx\nproperty " + type +
+                                 " ny\nproperty " + type + " nz\nend_header\n";
       const std::vector<double> values = {1, 2, 3, 0, 0, 1, 100, 0, 7, 1, 0, 0};
       std::string body;
       if (format == "ascii") {
@@ -476,7 +475,8 @@ TEST_CASE("ascii PLY: bad list counts name the vertex, the line and the list", "
   CHECK(message("1 0 0 200 1 2") ==
         "vertex 1 (line 10): too few values for the header's properties (6 on the line)");
   CHECK(message("1 0 0") == "vertex 1 (line 10): list 'l' has no count");
-  CHECK(message("1 0 0 1 x") == "vertex 1 (line 10): property 'l' is 'x', not an integer of type int");
+  CHECK(message("1 0 0 1 x") ==
+        "vertex 1 (line 10): property 'l' is 'x', not an integer of type int");
 }
 
 TEST_CASE("counts beyond the file's bytes are refused before anything is allocated",
@@ -500,8 +500,8 @@ TEST_CASE("counts beyond the file's bytes are refused before anything is allocat
         "truncated binary PLY: element 'face' (18446744073709551615 items of at least 1 bytes) "
         "runs past the end of the file (40 bytes left at byte " +
             std::to_string(faces_first.size()) + ")");
-  const std::string ascii = "ply\nformat ascii 1.0\nelement vertex 4294967295\n" + xyz +
-                            "end_header\n";
+  const std::string ascii =
+      "ply\nformat ascii 1.0\nelement vertex 4294967295\n" + xyz + "end_header\n";
   CHECK(detail("huge_vertex_ascii.ply", ascii + "0 0 0\n") ==
         "the header declares 4294967295 vertices of at least 3 values, more than the 6 bytes "
         "after byte " +

@@ -245,11 +245,11 @@ TEST_CASE("measure_loop: a long thin loop has a bounded occupancy grid", "[loops
   // allocation of that many cells).
   for (const double width : {1.0, 0.0}) {
     CAPTURE(width);
-    const Point_coordinates points = {{0, 0, 0}, {1e22, 0, 0}, {1e22, width, 0}, {0, width, 0},
-                                      {5e21, 0, 0}};
+    const Point_coordinates points = {
+        {0, 0, 0}, {1e22, 0, 0}, {1e22, width, 0}, {0, width, 0}, {5e21, 0, 0}};
     const std::vector<double> probabilities(points.size(), 1);
-    const Loop_metrics metrics = measure_loop(points, no_edges(points.size()), probabilities,
-                                              {0, 4, 1, 2, 3}, 1, 1e30);
+    const Loop_metrics metrics =
+        measure_loop(points, no_edges(points.size()), probabilities, {0, 4, 1, 2, 3}, 1, 1e30);
     CHECK(metrics.length == Approx(2e22 + 2 * width));
     CHECK(metrics.interior_occupancy >= 0);
     CHECK(metrics.interior_occupancy <= 1);

@@ -10,12 +10,15 @@ namespace holes3d::io {
 
 namespace {
 
-constexpr std::size_t buffer_size = std::size_t(1) << 20;
+constexpr std::uint64_t buffer_size = std::uint64_t(1) << 20;
 
 } // namespace
 
+// No larger than the file: a small file costs a small buffer. A take() fits, being within the
+// file.
 Input_bytes::Input_bytes(const std::string& path, std::istream& in, std::uint64_t size)
-    : path_(path), in_(in), size_(size), buffer_(buffer_size)
+    : path_(path), in_(in), size_(size),
+      buffer_(static_cast<std::size_t>(std::max<std::uint64_t>(1, std::min(size, buffer_size))))
 {
 }
 

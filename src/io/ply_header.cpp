@@ -13,11 +13,11 @@ namespace {
 std::optional<Ply_type> type_named(std::string_view name)
 {
   static const std::pair<std::string_view, Ply_type> types[] = {
-      {"char", Ply_type::int8},       {"int8", Ply_type::int8},       {"uchar", Ply_type::uint8},
-      {"uint8", Ply_type::uint8},     {"short", Ply_type::int16},     {"int16", Ply_type::int16},
-      {"ushort", Ply_type::uint16},   {"uint16", Ply_type::uint16},   {"int", Ply_type::int32},
-      {"int32", Ply_type::int32},     {"uint", Ply_type::uint32},     {"uint32", Ply_type::uint32},
-      {"float", Ply_type::float32},   {"float32", Ply_type::float32}, {"double", Ply_type::float64},
+      {"char", Ply_type::int8},      {"int8", Ply_type::int8},       {"uchar", Ply_type::uint8},
+      {"uint8", Ply_type::uint8},    {"short", Ply_type::int16},     {"int16", Ply_type::int16},
+      {"ushort", Ply_type::uint16},  {"uint16", Ply_type::uint16},   {"int", Ply_type::int32},
+      {"int32", Ply_type::int32},    {"uint", Ply_type::uint32},     {"uint32", Ply_type::uint32},
+      {"float", Ply_type::float32},  {"float32", Ply_type::float32}, {"double", Ply_type::float64},
       {"float64", Ply_type::float64}};
   for (const auto& [type_name, type] : types)
     if (type_name == name)
@@ -194,9 +194,8 @@ Ply_header read_ply_header(Input_bytes& bytes)
     }
   if (vertex_elements != 1)
     throw Input_error(path,
-                      vertex_elements == 0
-                          ? "malformed PLY header: no 'vertex' element"
-                          : "malformed PLY header: more than one 'vertex' element",
+                      vertex_elements == 0 ? "malformed PLY header: no 'vertex' element"
+                                           : "malformed PLY header: more than one 'vertex' element",
                       location);
   const Ply_element& vertex = header.elements[header.vertex];
   location.element = vertex.name;
@@ -218,8 +217,7 @@ Ply_header read_ply_header(Input_bytes& bytes)
   // Each property the readers use must be named once.
   for (const char* name : {"x", "y", "z", "nx", "ny", "nz"})
     if (std::count_if(vertex.properties.begin(), vertex.properties.end(),
-                      [name](const Ply_property& property) { return property.name == name; }) >
-        1) {
+                      [name](const Ply_property& property) { return property.name == name; }) > 1) {
       location.property = name;
       throw Input_error(path,
                         "malformed PLY header: the vertex element has more than one '" +

@@ -62,8 +62,7 @@ Point_cloud read_off(Input_bytes& bytes, bool keep_normals)
   if ((counts.size() != 3 && counts.size() != 2) || !parse_number(counts[0], vertex_count) ||
       !parse_number(counts[1], face_count) ||
       (counts.size() == 3 && !parse_number(counts[2], edge_count)))
-    fail_at(path, location,
-            "expected the counts 'vertices faces edges' (non-negative integers)");
+    fail_at(path, location, "expected the counts 'vertices faces edges' (non-negative integers)");
   check_point_count(path, vertex_count);
   const std::size_t needed = has_normals ? 6 : 3;
   // A vertex line holds at least `needed` numbers and a blank after each but the last.

@@ -254,8 +254,8 @@ private:
     std::size_t offset = 0;
     for (std::size_t k = 0; k < vertex.properties.size(); ++k) {
       if (roles.of_property[k] != unused)
-        fields.push_back({offset, vertex.properties[k].type,
-                          static_cast<std::size_t>(roles.of_property[k])});
+        fields.push_back(
+            {offset, vertex.properties[k].type, static_cast<std::size_t>(roles.of_property[k])});
       offset += size_of(vertex.properties[k].type);
     }
     Input_location location;

@@ -59,8 +59,8 @@ Point_cloud read_xyz(Input_bytes& bytes, bool keep_normals)
     location.item = cloud.points.size();
     if (tokens.size() != 3 && tokens.size() != 6)
       fail_at(path, location,
-              "expected 3 or 6 numbers (x y z [nx ny nz]), found " +
-                  std::to_string(tokens.size()) + " values");
+              "expected 3 or 6 numbers (x y z [nx ny nz]), found " + std::to_string(tokens.size()) +
+                  " values");
     if (columns == 0)
       columns = tokens.size();
     // A normal for some points only would pair the rest with nothing: all or none.

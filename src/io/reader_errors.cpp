@@ -12,7 +12,7 @@ const char* const normal_names[3] = {"nx", "ny", "nz"};
 
 std::string place(const Input_location& location)
 {
-  const std::string at = location.line > 0 ? "line " + std::to_string(location.line)
+  const std::string at = location.line > 0      ? "line " + std::to_string(location.line)
                          : location.byte_offset ? "byte " + std::to_string(*location.byte_offset)
                                                 : std::string();
   if (!location.item)

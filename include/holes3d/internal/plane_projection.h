@@ -165,10 +165,7 @@ public:
 
 private:
   // Monotone in y, so an edge spanning y is registered in the slab of y.
-  std::size_t slab(double y) const
-  {
-    return clamped_index((y - y_min_) * scale_, slabs_ - 1);
-  }
+  std::size_t slab(double y) const { return clamped_index((y - y_min_) * scale_, slabs_ - 1); }
 
   template <class Function>
   void for_each_edge_near(double y, Function f) const

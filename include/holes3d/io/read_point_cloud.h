@@ -47,8 +47,8 @@ struct Point_cloud
 /// scalar type), the last three columns of a 6-column XYZ file, the normals of a NOFF / CNOFF
 /// file; none otherwise.
 /// \throws Input_error as read_points does, and if a PLY vertex element has some but not all of
-///         nx, ny, nz or one of them is a list, an XYZ file mixes 3- and 6-column lines, or a normal is
-///         zero, NaN or infinite (naming the point).
+///         nx, ny, nz or one of them is a list, an XYZ file mixes 3- and 6-column lines, or a
+///         normal is zero, NaN or infinite (naming the point).
 Point_cloud read_point_cloud(const std::string& path);
 
 } // namespace holes3d
