@@ -512,3 +512,15 @@ TEST_CASE("counts beyond the file's bytes are refused before anything is allocat
   CHECK(detail("more_than_ids.off", "OFF\n4294967296 1 0\n0 0 0\n") ==
         "4294967296 points: more than the 2^32 - 1 that 32-bit point ids can name");
 }
+
+TEST_CASE("PLY: a name with bytes that are not printable is refused, quoted", "[io]")
+{
+  // A fuzz finding: the raw name went into the message, whose NUL byte cut what().
+  std::string header = ply_header("ascii", 1, {"float x", "float y", "float z", "uchar r"});
+  header.replace(header.find(" r\n"), 3, std::string(" r\0\x1b\n", 5));
+  const Temporary_file file("nul_name.ply", header + "0 0 0 7\n");
+  const Input_error error = read_error(file.path());
+  CHECK(std::string(error.what()) == file.path() + ": " + error.detail());
+  CHECK(error.detail() ==
+        "PLY header line 7: the property name 'r\\x00\\x1b' is not printable ASCII");
+}

@@ -1,11 +1,17 @@
 #include "budget.h"
 
 #include "arguments.h"
+#include "interruption.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace holes3d::cli {
@@ -67,6 +73,46 @@ void set_max_memory(double bytes)
   max_memory = bytes;
 }
 
+double resident_bytes()
+{
+  // statm: "size resident shared ..." in pages. No allocation: the guard thread reads it too.
+  char text[128];
+  const int descriptor = ::open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
+  if (descriptor < 0)
+    return 0;
+  const ssize_t length = ::read(descriptor, text, sizeof text - 1);
+  ::close(descriptor);
+  if (length <= 0)
+    return 0;
+  text[length] = '\0';
+  char* end = nullptr;
+  std::strtoull(text, &end, 10);
+  const unsigned long long pages = std::strtoull(end, nullptr, 10);
+  return static_cast<double>(pages) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+}
+
+void guard_memory(const Budget& budget)
+{
+  static std::once_flag started;
+  const double limit = budget.bytes;
+  const std::string what =
+      "holes3d: error: the run grew past the memory budget of " + bytes_text(limit) +
+      (budget.bytes_given ? " (--max-memory)" : " (half the physical memory; see --max-memory)") +
+      ", to ";
+  std::call_once(started, [limit, what] {
+    std::thread([limit, what] {
+      for (;;) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        const double resident = resident_bytes();
+        if (resident > limit)
+          end_run(2, what + bytes_text(resident) +
+                         " resident, and was stopped: pass a smaller --radius or --k, or a "
+                         "larger --max-memory\n");
+      }
+    }).detach();
+  });
+}
+
 double estimated_bytes(double points, const Size_estimate& estimate)
 {
   // Measured peaks (plane, 0.8-5.5 M edges): ~120 bytes per edge, graph and complex together.
@@ -80,15 +126,20 @@ void check_budget(const Graph_sampler& sampler, double points, double radius, bo
   const auto rms_degree = [points](const Size_estimate& estimate) {
     return std::sqrt(2 * estimate.wedges / points);
   };
+  if (budget.used >= budget.bytes)
+    throw Usage_error(
+        "the program and the cloud of " + count(points) + " points already take " +
+        bytes_text(budget.used) + ", the memory budget is " + bytes_text(budget.bytes) +
+        (budget.bytes_given ? " (--max-memory)" : " (half the physical memory; see --max-memory)"));
   const auto fits = [&](const Size_estimate& estimate) {
-    return estimated_bytes(points, estimate) <= budget.bytes &&
+    return budget.used + estimated_bytes(points, estimate) <= budget.bytes &&
            (estimate.wedges <= budget.free_wedges || rms_degree(estimate) <= budget.degree);
   };
   const Size_estimate estimate = sampler.at(radius);
   if (fits(estimate))
     return;
 
-  const double bytes = estimated_bytes(points, estimate);
+  const double bytes = budget.used + estimated_bytes(points, estimate);
   const std::string problem =
       bytes > budget.bytes
           ? "would need about " + bytes_text(bytes) + " for an estimated " +

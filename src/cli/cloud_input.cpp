@@ -59,7 +59,10 @@ void check_graph_size(const Point_coordinates& points, const std::string& path,
                             "neighbours); pass --radius");
   const Graph_sampler sampler(points, options.k, used, execution);
   const double n = static_cast<double>(points.size());
-  check_budget(sampler, n, used, options.epsilon == 0, options.k, default_budget(), default_radius);
+  Budget budget = default_budget();
+  budget.used = resident_bytes();
+  check_budget(sampler, n, used, options.epsilon == 0, options.k, budget, default_radius);
+  guard_memory(budget);
 
   // The scale's other end: a radius below the nearest-neighbour distances is a slip of units,
   // and the loops built on a complex without edges would be noise.

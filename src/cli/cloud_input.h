@@ -20,8 +20,10 @@ Point_coordinates read_cloud(const std::string& path);
 Point_cloud read_cloud_with_normals(const std::string& path);
 
 /// Checks the graph of `options` (epsilon 0: epsilon_factor x the exact average spacing)
-/// against the memory and locality budget, and refuses a radius within which most points have
-/// no neighbour; warns (stderr) when the radius joins every pair of points.
+/// against the memory and locality budget (the memory the process already holds included), and
+/// refuses a radius within which most points have no neighbour; warns (stderr) when the radius
+/// joins every pair of points. Then holds the rest of the run to the memory budget
+/// (guard_memory).
 /// \throws holes3d::Input_error if the default radius is 0 (coincident points), Usage_error if
 ///         the budget is exceeded or the radius is that small.
 void check_graph_size(const Point_coordinates& points, const std::string& path,

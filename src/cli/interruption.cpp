@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -34,8 +35,11 @@ static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_alw
                   std::atomic<std::size_t>::is_always_lock_free,
               "the signal handler needs lock-free atomics");
 
-// Async-signal-safe: unlink, rmdir, write, signal, raise.
-void remove_and_die(int signal_number)
+// deferrals once end_run has claimed the process: no deferral starts any more.
+constexpr int ending = std::numeric_limits<int>::min() / 2;
+
+// Async-signal-safe: unlink, rmdir.
+void remove_registered() noexcept
 {
   const std::size_t used = slots_used.load();
   for (std::size_t pass = 0; pass < 2; ++pass) // files, then the (now empty) directories
@@ -46,6 +50,12 @@ void remove_and_die(int signal_number)
         else
           ::rmdir(slots[i].path);
       }
+}
+
+// Async-signal-safe: unlink, rmdir, write, signal, raise.
+void remove_and_die(int signal_number)
+{
+  remove_registered();
   constexpr char message[] = "holes3d: interrupted\n";
   [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, message, sizeof message - 1);
   std::signal(signal_number, SIG_DFL);
@@ -102,9 +112,22 @@ void Removed_on_interruption::release() noexcept
   released_ = true;
 }
 
+bool end_run(int status, const std::string& message) noexcept
+{
+  int expected = 0;
+  if (!deferrals.compare_exchange_strong(expected, ending))
+    return false;
+  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, message.data(), message.size());
+  remove_registered();
+  ::_exit(status);
+}
+
 Interruption_deferred::Interruption_deferred()
 {
-  deferrals.fetch_add(1);
+  // end_run is removing the outputs and ending the process: nothing more may be published.
+  if (deferrals.fetch_add(1) < 0)
+    for (;;)
+      ::pause();
 }
 
 Interruption_deferred::~Interruption_deferred()

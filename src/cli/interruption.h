@@ -34,6 +34,11 @@ private:
   bool released_ = false;
 };
 
+/// Writes `message` to stderr and ends the process with `status`, after removing what is
+/// registered as an interruption does; from any thread. Returns false, doing nothing, while a
+/// set of files is being published (Interruption_deferred): the caller may try again later.
+bool end_run(int status, const std::string& message) noexcept;
+
 /// While alive, a signal only is noted; the destructor then acts on it.
 class Interruption_deferred
 {

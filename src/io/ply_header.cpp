@@ -25,6 +25,12 @@ std::optional<Ply_type> type_named(std::string_view name)
   return std::nullopt;
 }
 
+// Names end up in messages: printable ASCII only (blanks already split them).
+bool is_printable(std::string_view name)
+{
+  return std::all_of(name.begin(), name.end(), [](char c) { return c > 0x20 && c < 0x7f; });
+}
+
 bool is_vertex_element(const std::string& name)
 {
   return name == "vertex" || name == "vertices";
@@ -146,6 +152,8 @@ Ply_header read_ply_header(Input_bytes& bytes)
       Ply_element element;
       if (tokens.size() != 3 || !parse_number(tokens[2], element.count))
         fail("expected 'element <name> <count>' with a non-negative integer count");
+      if (!is_printable(tokens[1]))
+        fail("the element name " + quoted(tokens[1]) + " is not printable ASCII");
       element.name = std::string(tokens[1]);
       element.line = header.lines;
       header.elements.push_back(std::move(element));
@@ -170,6 +178,8 @@ Ply_header read_ply_header(Input_bytes& bytes)
         fail("unknown property type " + quoted(type_name));
       property.type = *type;
       property.type_name = std::string(type_name);
+      if (!is_printable(tokens.back()))
+        fail("the property name " + quoted(tokens.back()) + " is not printable ASCII");
       property.name = std::string(tokens.back());
       header.elements.back().properties.push_back(std::move(property));
     } else {

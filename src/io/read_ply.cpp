@@ -63,7 +63,7 @@ Vertex_roles vertex_roles(const std::string& path, const Ply_element& vertex, bo
   return roles;
 }
 
-// The cloud a vertex row of values by role adds to, checked.
+// Adds the vertex whose values, by role, are `row`: checked first.
 void add_vertex(const std::string& path, const Input_location& location,
                 const std::array<double, 6>& row, bool normals, Point_cloud& cloud)
 {
@@ -179,7 +179,7 @@ public:
                       location);
   }
 
-  // The next scalar of `property`, or the bytes of the list it is.
+  // The next value, of the scalar `property`.
   double scalar(const Ply_property& property, Input_location& location)
   {
     const std::size_t size = size_of(property.type);
@@ -187,24 +187,26 @@ public:
     return decoder_.number(bytes_.take(size), property.type);
   }
 
+  // The count of the list `property`, checked against the bytes left, then its items skipped.
   void skip_list(const Ply_property& property, Input_location& location)
   {
     const std::size_t size = size_of(*property.count_type);
     need(size, property, location);
-    location.property = property.name;
-    location.byte_offset = bytes_.offset();
+    const std::uint64_t at = bytes_.offset();
     const std::int64_t count = decoder_.integer(bytes_.take(size), *property.count_type);
-    const std::string list = "list '" + property.name + "'";
-    if (count < 0)
-      fail_at(path_, location,
-              list + " has the count " + std::to_string(count) + " (" + property.count_type_name +
-                  "); a count must be >= 0");
     const std::size_t item = size_of(property.type);
-    if (static_cast<std::uint64_t>(count) > bytes_.left() / item)
+    if (count < 0 || static_cast<std::uint64_t>(count) > bytes_.left() / item) {
+      location.property = property.name;
+      location.byte_offset = at;
+      const std::string list = "list '" + property.name + "'";
       fail_at(path_, location,
-              list + " declares " + std::to_string(count) + " items of " + std::to_string(item) +
-                  " bytes (" + property.type_name + "), more than the " +
-                  std::to_string(bytes_.left()) + " bytes left in the file");
+              count < 0 ? list + " has the count " + std::to_string(count) + " (" +
+                              property.count_type_name + "); a count must be >= 0"
+                        : list + " declares " + std::to_string(count) + " items of " +
+                              std::to_string(item) + " bytes (" + property.type_name +
+                              "), more than the " + std::to_string(bytes_.left()) +
+                              " bytes left in the file");
+    }
     bytes_.skip(static_cast<std::uint64_t>(count) * item);
   }
 

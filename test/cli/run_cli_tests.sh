@@ -71,6 +71,7 @@ if ! n=$(python3 "$here/make_inputs.py" "$in"); then
   echo "0 passed, 1 failed"
   exit 1
 fi
+medium_n=$(python3 -c 'import sys; d=open(sys.argv[1],"rb").read(200).decode("latin1"); print(d.split("element vertex ")[1].split()[0])' "$in/medium.ply")
 
 # ---------------------------------------------------------------- files
 expect_error "missing file" "$in/missing.ply: no such file" betti "$in/missing.ply"
@@ -616,15 +617,37 @@ expect_error "huge radius: detect refused on $n points" "--radius 1e\+09 would p
   detect "$good" --radius 1e9 --out "$in/d_huge2"
 
 # ---------------------------------------------------------------- --max-memory
-expect_error "--max-memory 1M: default radius refused" "the default radius \(2.5 x spacing, about 2.44\) would need about [0-9.]+ MB for an estimated [0-9.e+]+ edges, more than the memory budget of 1 MB \(--max-memory\); a --radius up to about [0-9.]+ fits$" \
-  betti "$good" --max-memory 1M
-expect_error "--max-memory 3M: detect --radius 3 refused" "--radius 3 would need about [0-9.]+ MB .*memory budget of 3 MB \(--max-memory\); a --radius up to about 2.9 fits \(the default would be about 2.44\)" \
-  detect "$good" --radius 3 --max-memory 3M --out "$in/d_memory"
-expect_detect "--max-memory 3M: detect --radius 2.9 (the radius named) runs" "len(loops) != 2 and 'loops %s' % loops" \
-  detect "$good" --radius 2.9 --max-memory 3M -q --out "$in/d_memory"
-expect_error "--max-memory 1M: detect refuses k 24" "--k 24: the k nearest neighbours alone would need about [0-9.]+ MB .*; use a smaller --k" \
-  detect "$good" --max-memory 1M --out "$in/d_memory2"
-expect_error "--max-memory: cycles" "memory budget of 1 MB \(--max-memory\)" cycles "$good" --max-memory 1000kB --out "$in/d_memory.txt"
+# The budget holds the whole process: what it takes after reading (program and cloud; a little
+# different from run to run, and larger in a sanitizer build) comes first, then the estimate.
+expect_error "--max-memory 1k: refused, naming what the program and the cloud take" \
+  "the program and the cloud of $medium_n points already take [0-9.]+ MB, the memory budget is 1 kB \(--max-memory\)$" \
+  detect "$in/medium.ply" --max-memory 1k --out "$in/d_memory"
+taken=$(grep -o 'already take [0-9.]* MB' "$tmp/err" | grep -o '[0-9.]*')
+# more_than_taken MB: that many MB above what the program and the cloud take, in bytes.
+more_than_taken() { python3 -c 'import sys; print(int((float(sys.argv[1]) + float(sys.argv[2])) * 1e6))' "$taken" "$1"; }
+# On medium.ply betti (k = 12) needs about 6 MB more for the k nearest alone, 12 MB more at the
+# default radius; detect (k = 24) about 10 MB more for the k nearest.
+expect_error "--max-memory: the default radius refused, a smaller one named" \
+  "the default radius \(2.5 x spacing, about [0-9.]+\) would need about [0-9.]+ MB for an estimated [0-9.e+]+ edges, more than the memory budget of [0-9.]+ MB \(--max-memory\); a --radius up to about [0-9.]+ fits$" \
+  betti "$in/medium.ply" --max-memory "$(more_than_taken 9)"
+named=$(grep -o 'up to about [0-9.]*' "$tmp/err" | grep -o '[0-9.]*$')
+# Half a MB more: what the program takes varies by that much between runs.
+run betti "$in/medium.ply" --radius "$named" --max-memory "$(more_than_taken 9.5)" -q
+if [ "$rc" -eq 0 ]; then pass "--max-memory: the radius named runs"; else fail "--max-memory: the radius named" "rc $rc: $(head -c 300 "$tmp/err")"; fi
+expect_error "--max-memory: detect refuses k 24" "--k 24: the k nearest neighbours alone would need about [0-9.]+ MB .*; use a smaller --k" \
+  detect "$in/medium.ply" --max-memory "$(more_than_taken 5)" --out "$in/d_memory2"
+expect_error "--max-memory: cycles" "memory budget (of|is) [0-9.]+ [kM]B \(--max-memory\)" cycles "$good" --max-memory 1000kB --out "$in/d_memory.txt"
+# A run that outgrows its estimate is stopped at the budget: a randomly sampled plane, whose many
+# small essential cycles make the minimal-cycle stage larger than the estimate foresees.
+run generate plane_holes --points 16000 --out "$in/random_plane.ply" -q
+run detect "$in/random_plane.ply" --max-memory 1k --out "$in/d_guard/sub"
+taken=$(grep -o 'already take [0-9.]* MB' "$tmp/err" | grep -o '[0-9.]*')
+run detect "$in/random_plane.ply" --max-memory "$(more_than_taken 1)" --out "$in/d_guard/sub"
+estimate=$(grep -o 'would need about [0-9.]* MB' "$tmp/err" | grep -o '[0-9.]*')
+expect_error "--max-memory: a run growing past the budget is stopped" \
+  "the run grew past the memory budget of [0-9.]+ MB \(--max-memory\), to [0-9.]+ MB resident, and was stopped" \
+  detect "$in/random_plane.ply" -q --max-memory "$(python3 -c 'import sys; print(int(float(sys.argv[1]) * 1.05e6))' "$estimate")" --out "$in/d_guard/sub"
+if [ ! -e "$in/d_guard" ]; then pass "--max-memory: a stopped run leaves no directory"; else fail "--max-memory: a stopped run" "left $(ls -R "$in/d_guard")"; fi
 expect_error "--max-memory 0" "--max-memory: expected a positive number of bytes such as 8G, 500M or 2e9, got '0'" \
   betti "$good" --max-memory 0
 expect_error "--max-memory abc" "--max-memory: expected a positive number of bytes such as 8G, 500M or 2e9, got '4X'" \
@@ -709,7 +732,6 @@ if [ -z "$(ls "$in/interrupt" | grep cycles)" ]; then pass "cycles: SIGINT leave
 # ---------------------------------------------------------------- faults while writing
 # A write that fails (file-size limit, full disk) ends the run with exit 2 and its message; it
 # leaves no temporary, removes the directories it created, and an earlier result stays as it was.
-medium_n=$(python3 -c 'import sys; d=open(sys.argv[1],"rb").read(200).decode("latin1"); print(d.split("element vertex ")[1].split()[0])' "$in/medium.ply")
 mkdir -p "$in/fault"
 run detect "$good" -q --out "$in/fault/earlier"
 cp -r "$in/fault/earlier" "$in/fault/earlier.copy"
