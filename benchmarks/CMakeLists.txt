@@ -11,3 +11,7 @@ endif()
 add_executable(detect_benchmark detect_benchmark.cpp)
 target_include_directories(detect_benchmark PRIVATE ${CMAKE_SOURCE_DIR}/test)
 target_link_libraries(detect_benchmark PRIVATE holes3d holes3d_warnings)
+
+add_executable(read_benchmark read_benchmark.cpp)
+target_include_directories(read_benchmark PRIVATE ${CMAKE_SOURCE_DIR}/test)
+target_link_libraries(read_benchmark PRIVATE holes3d_io holes3d_warnings)

@@ -3,7 +3,7 @@
 take the readers' branches: every encoding, normals, lists and other elements before and after
 the vertices, comments, blank lines, CRLF) and DIR/detect (small clouds in fuzz_detect.cpp's
 byte layout: a plane with a hole, a circle, a line, a flat grid, identical points, a long thin
-loop).
+strip).
     make_corpus.py DIR"""
 import math
 import os
@@ -107,8 +107,9 @@ write("detect", "plane_hole_topological", cloud([2, 11, 40, 120], plane))
 write("detect", "circle", cloud([3, 5, 72, 77], circle))
 write("detect", "line", cloud([0, 11, 72, 77], [(i, 0.0, 0.0) for i in range(30)]))
 write("detect", "flat_grid", cloud([0, 11, 72, 77], [(i, j, 0.0) for i in range(10) for j in range(10)]))
-# A long thin loop (issue 15): a dense patch and two points 1e22 away, joined to it by the k
-# nearest neighbours: the occupancy grid of that loop once asked for 1e22 cells.
+# Long thin shapes (issue 15: a loop 1e22 long once asked the occupancy grid for 1e22 cells):
+# a dense patch beside a strip of points 1e22 apart on one axis, 1e-3 on the other.
 patch = [(0.5 * i, 0.5 * j, 0.0) for i in range(6) for j in range(6)]
-write("detect", "long_thin_loop", cloud([0, 5, 72, 77], patch + [(1e22, 0.0, 0.0), (1e22, 1.0, 0.0)]))
+strip = [(x, y, 0.0) for y in (0.0, 1e-3) for x in (1e22, 2e22, 3e22)]
+write("detect", "long_thin_strip", cloud([0, 3, 72, 77], patch + strip))
 write("detect", "identical", cloud([0, 11, 72, 77], [(1.0, 2.0, 3.0)] * 20))
