@@ -8,6 +8,8 @@
 
 #include <holes3d/io/read_point_cloud.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -23,12 +25,32 @@ std::string number(double value)
   return text;
 }
 
-void require_three_points(const Point_coordinates& points, const std::string& path)
+// Distances come from squared coordinate differences: beyond about 1e154 they overflow, below
+// about 1e-154 they vanish, and every radius, normal and loop built on them would be garbage.
+void require_usable_cloud(const Point_coordinates& points, const std::string& path)
 {
   if (points.size() < 3)
     throw Input_error(path, "only " + std::to_string(points.size()) +
                                 (points.size() == 1 ? " point" : " points") +
                                 "; at least 3 are needed");
+  double extent = 0;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const auto [low, high] =
+        std::minmax_element(points.begin(), points.end(),
+                            [c](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+                              return a[c] < b[c];
+                            });
+    extent = std::max(extent, (*high)[c] - (*low)[c]);
+  }
+  constexpr double largest = 1e150, smallest = 1e-150;
+  if (!(extent <= largest))
+    throw Input_error(path, "the coordinates span " + number(extent) +
+                                ", more than 1e150: squared distances would overflow; scale the "
+                                "cloud");
+  if (extent > 0 && extent < smallest)
+    throw Input_error(path, "the coordinates span only " + number(extent) +
+                                ", less than 1e-150: squared distances would vanish; scale the "
+                                "cloud");
 }
 
 } // namespace
@@ -36,14 +58,14 @@ void require_three_points(const Point_coordinates& points, const std::string& pa
 Point_coordinates read_cloud(const std::string& path)
 {
   Point_coordinates points = read_points(path);
-  require_three_points(points, path);
+  require_usable_cloud(points, path);
   return points;
 }
 
 Point_cloud read_cloud_with_normals(const std::string& path)
 {
   Point_cloud cloud = read_point_cloud(path);
-  require_three_points(cloud.points, path);
+  require_usable_cloud(cloud.points, path);
   return cloud;
 }
 

@@ -11,11 +11,12 @@
 
 namespace holes3d::cli {
 
-/// read_points, and at least 3 points.
+/// read_points, and at least 3 points spanning between 1e-150 and 1e150 (or nothing: all in
+/// one place), where squared distances neither overflow nor vanish.
 /// \throws holes3d::Input_error
 Point_coordinates read_cloud(const std::string& path);
 
-/// read_point_cloud (the normals too, when the file has some), and at least 3 points.
+/// read_point_cloud (the normals too, when the file has some), and the points as read_cloud.
 /// \throws holes3d::Input_error
 Point_cloud read_cloud_with_normals(const std::string& path);
 

@@ -141,6 +141,11 @@ write("not_a_dir", "plain file\n")
 # The cloud moved by 1e9 (doubles: float32 would round it to a 64-unit grid).
 write("offset_1e9.ply", binary_ply([(x + 1e9, y + 1e9, z) for x, y, z in points], "<", "d"))
 write("identical.xyz", "1.5 -2 3\n" * 100)
+# Finite coordinates whose squared differences overflow or vanish.
+write("huge_span.xyz", "".join("%r %r 0\n" % (i * 6e306 - 9e307, j * 6e306 - 9e307)
+                               for i in range(10) for j in range(10)))
+write("tiny_span.xyz", "".join("%r %r 0\n" % (i * 1e-300, j * 1e-300)
+                               for i in range(10) for j in range(10)))
 write("collinear.xyz", "".join("%d 0 0\n" % i for i in range(100)))
 # An exact grid: every spacing ties, every neighbourhood is symmetric.
 write("flat_grid.xyz", "".join("%d %d 0\n" % (i, j) for i in range(30) for j in range(30)))

@@ -572,6 +572,12 @@ expect_betti "identical points, --radius 1: betti beta0 = 1, beta1 = 0, a warnin
 expect_detect "identical points, --radius 1: detect finds no loop" \
   "(loops or boundary) and 'loops %s' % loops" detect "$in/identical.xyz" --radius 1 -q --out "$in/d_identical"
 
+# Coordinates whose squared differences overflow or vanish: refused, not measured as garbage.
+expect_error "huge span: detect" "huge_span.xyz: the coordinates span 5.4e\+307, more than 1e150: squared distances would overflow; scale the cloud" \
+  detect "$in/huge_span.xyz" --out "$in/d_span"
+expect_error "tiny span: betti" "tiny_span.xyz: the coordinates span only 9e-300, less than 1e-150: squared distances would vanish; scale the cloud" \
+  betti "$in/tiny_span.xyz"
+
 # Collinear points: connected, no loop.
 expect_betti "collinear: betti beta0 = 1, beta1 = 0" 1 0 '^$' "$in/collinear.xyz" -q
 expect_detect "collinear: detect finds no loop" "(loops or boundary) and 'loops %s' % loops" \
