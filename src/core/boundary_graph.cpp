@@ -102,7 +102,7 @@ Boundary_graph::Boundary_graph(std::size_t number_of_points, std::vector<Boundar
     std::sort(targets_.begin() + static_cast<std::ptrdiff_t>(offsets_[p]),
               targets_.begin() + static_cast<std::ptrdiff_t>(offsets_[p + 1]));
   // A component holds a cycle iff it has at least as many edges as vertices.
-  Disjoint_sets components(number_of_points);
+  Disjoint_sets<> components(number_of_points);
   for (const Boundary_edge& edge : edges_)
     components.unite(edge.u, edge.v);
   std::vector<std::size_t> edge_count(number_of_points, 0), vertex_count(number_of_points, 0);
@@ -119,15 +119,15 @@ Boundary_graph::Boundary_graph(std::size_t number_of_points, std::vector<Boundar
 
 Boundary_graph build_boundary_graph(const Point_coordinates& points,
                                     const std::vector<Boundary_criteria>& criteria,
-                                    const Boundary_classification& classification, double epsilon,
+                                    const Boundary_candidates& candidates, double epsilon,
                                     const Boundary_graph_options& options)
 {
   const std::size_t n = points.size();
-  if (criteria.size() != n || classification.is_boundary.size() != n)
+  if (criteria.size() != n || candidates.is_candidate.size() != n)
     throw std::invalid_argument("build_boundary_graph: " + std::to_string(n) + " points, " +
                                 std::to_string(criteria.size()) + " criteria, " +
-                                std::to_string(classification.is_boundary.size()) +
-                                " classification flags");
+                                std::to_string(candidates.is_candidate.size()) +
+                                " candidate flags");
   check_positive(epsilon, "epsilon");
   check_positive(options.max_total_weight, "max_total_weight");
   check_positive(options.max_probability_weight, "max_probability_weight");
@@ -135,7 +135,7 @@ Boundary_graph build_boundary_graph(const Point_coordinates& points,
 
   // Valid edges: a boundary point to each of its max-angle vertices.
   std::vector<std::pair<Point_id, Point_id>> valid;
-  for (Point_id p : classification.boundary_points)
+  for (Point_id p : candidates.ids)
     for (Point_id q : criteria[p].max_angle_vertices)
       if (q != p) {
         if (q >= n)
@@ -183,7 +183,7 @@ Boundary_graph build_boundary_graph(const Point_coordinates& points,
     return static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), p) -
                                       vertices.begin());
   };
-  Disjoint_sets components(vertices.size());
+  Disjoint_sets<> components(vertices.size());
   Growing_graph kept_graph(vertices.size());
   std::vector<Boundary_edge> kept;
   for (Boundary_edge edge : eligible) {

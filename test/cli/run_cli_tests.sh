@@ -180,18 +180,18 @@ else
   keys_ok=$(tail -n 1 "$tmp/out" | python3 -c '
 import json, sys
 d = json.loads(sys.stdin.read())
-need = ["points", "spacing", "radius", "k", "edges", "triangles", "beta0", "beta1",
+need = ["points", "spacing", "radius", "k", "edges", "triangles", "betti_0", "betti_1",
         "essential_edges", "seconds"]
 seconds = ["read", "neighborhood", "rips", "persistence", "total"]
 ok = all(k in d for k in need) and all(k in d["seconds"] for k in seconds)
-ok = ok and d["beta0"] == 1 and d["beta1"] == 1 and d["points"] == int(sys.argv[1])
+ok = ok and d["betti_0"] == 1 and d["betti_1"] == 1 and d["points"] == int(sys.argv[1])
 ok = ok and len(d["essential_edges"]) == 1
 ok = ok and all(0 <= u < v < d["points"] for u, v in d["essential_edges"])
 print("yes" if ok else "no: " + json.dumps(d))' "$n")
-  if [ "$keys_ok" = yes ]; then pass "binary PLY: JSON keys, beta0 = 1, beta1 = 1"; else fail "binary PLY: JSON" "$keys_ok"; fi
+  if [ "$keys_ok" = yes ]; then pass "binary PLY: JSON keys, betti_0 = 1, betti_1 = 1"; else fail "binary PLY: JSON" "$keys_ok"; fi
   if grep -q '^holes3d: reading' "$tmp/err"; then
     fail "no progress lines off a terminal" "$(cat "$tmp/err")"
-  elif grep -q 'beta1 *1' "$tmp/err"; then
+  elif grep -q 'betti_1 *1' "$tmp/err"; then
     pass "summary on stderr, no progress lines off a terminal"
   else
     fail "summary on stderr" "$(cat "$tmp/err")"
@@ -217,7 +217,7 @@ else
 fi
 
 run betti "$in/duplicates.xyz"
-if [ "$rc" -eq 0 ] && [ "$(json_field beta1)" = 1 ] && [ "$(json_field beta0)" = 1 ]; then
+if [ "$rc" -eq 0 ] && [ "$(json_field betti_1)" = 1 ] && [ "$(json_field betti_0)" = 1 ]; then
   pass "duplicate points accepted"
 else
   fail "duplicate points" "rc $rc: $(head -c 300 "$tmp/err")"
@@ -251,7 +251,7 @@ for line in lines:
     ids = [int(w) for w in words[1:]]
     if len(ids) < 3 or len(set(ids)) != len(ids) or not all(0 <= i < n for i in ids):
         problems.append("bad ids " + line[:80])
-if d.get("cycles") != 1 or d.get("not_holes") != 0 or d.get("beta1") != 1:
+if d.get("cycles") != 1 or d.get("not_holes") != 0 or d.get("betti_1") != 1:
     problems.append("json " + json.dumps(d))
 print("; ".join(problems) or "ok")
 PY
@@ -269,9 +269,9 @@ else
 fi
 
 # ---------------------------------------------------------------- detect
-detect_files="boundary.txt loops.txt points.ply report.json"
+detect_files="boundary.txt loops.txt points.ply report.json view.html"
 
-# check_detect_dir DIR N JSON_LINE [MIN_LOOPS]: the four files are there, alone, and consistent
+# check_detect_dir DIR N JSON_LINE [MIN_LOOPS]: the five files are there, alone, and consistent
 # with each other, with N points, and with the JSON line; prints "ok" or the problems.
 check_detect_dir() {
   python3 - "$@" <<'PY'
@@ -280,7 +280,7 @@ out, n, line = sys.argv[1], int(sys.argv[2]), json.loads(sys.argv[3])
 min_loops = int(sys.argv[4]) if len(sys.argv) > 4 else 1
 problems = []
 names = sorted(os.listdir(out))
-if names != ["boundary.txt", "loops.txt", "points.ply", "report.json"]:
+if names != ["boundary.txt", "loops.txt", "points.ply", "report.json", "view.html"]:
     problems.append("files: %s" % names)
     print("; ".join(problems))
     sys.exit()
@@ -301,22 +301,36 @@ for text in open(os.path.join(out, "loops.txt")).read().splitlines():
 if len(loops) < min_loops:
     problems.append("%d loops, expected at least %d" % (len(loops), min_loops))
 report = json.load(open(os.path.join(out, "report.json")))
-keys = ["cloud", "points", "spacing", "radius", "default_radius", "k", "threshold", "method",
-        "boundary", "criteria", "graph", "outer_occupancy", "min_hole_radius_factor", "threads",
-        "beta0", "beta1", "counts", "seconds", "holes"]
+keys = ["cloud", "points", "threads", "normals", "default_radius", "options", "diagnostics",
+        "seconds", "loops"]
 problems += ["report.json: no " + k for k in keys if k not in report]
+# Every field the structs document (Detection_options, Detection_diagnostics, Loop_metrics).
+option_keys = ["neighborhood", "criteria", "threshold", "graph", "method", "boundary",
+               "reduction", "hole_classification", "hole_plane", "outer_occupancy",
+               "min_hole_radius_factor", "rimless_min_radius_factor", "open_chain_factor"]
+diagnostic_keys = ["scale", "sampling_irregularity", "betti_0", "betti_1", "graph_edges",
+                   "boundary_graph_edges", "searches", "candidates", "boundary_points",
+                   "open_chains", "warnings"]
+metric_keys = ["vertex_count", "mean_probability", "interior_points", "interior_occupancy",
+               "data_side", "data_side_spread", "empty_radius", "centre", "length", "area",
+               "plane_rms", "longest_step", "closed", "plane_point", "plane_normal"]
 if not problems:
-    if report["points"] != n or len(report["holes"]) != len(loops):
-        problems.append("report.json: points or holes do not match")
-    if report["counts"]["boundary_points"] != len(boundary):
+    problems += ["report.json: no options." + k for k in option_keys if k not in report["options"]]
+    problems += ["report.json: no diagnostics." + k for k in diagnostic_keys
+                 if k not in report["diagnostics"]]
+if not problems:
+    if report["points"] != n or len(report["loops"]) != len(loops):
+        problems.append("report.json: points or loops do not match")
+    if report["diagnostics"]["boundary_points"] != len(boundary):
         problems.append("report.json: boundary_points")
-    for entry, (kind, ids) in zip(report["holes"], loops):
+    for entry, (kind, ids) in zip(report["loops"], loops):
         chosen = entry.get(entry["chosen"])
         if entry["type"] != kind or chosen is None or chosen["vertices"] != ids:
-            problems.append("report.json: hole %d is not loops.txt's" % entry["index"])
+            problems.append("report.json: loop %d is not loops.txt's" % entry["index"])
         for boundary_kind in ("minimal", "search", "constricted"):
-            if boundary_kind in entry and "closed" not in entry[boundary_kind]["metrics"]:
-                problems.append("report.json: no metrics")
+            if boundary_kind in entry:
+                problems += ["report.json: no metrics." + k for k in metric_keys
+                             if k not in entry[boundary_kind]["metrics"]]
     for stage in ("read", "neighborhood", "total"):
         if stage not in report["seconds"]:
             problems.append("report.json: no seconds." + stage)
@@ -382,6 +396,9 @@ expect_error "detect: --out is a file" "$in/not_a_dir: exists and is not a direc
 # The output directory is checked before the input is even read.
 expect_error "detect: --out checked first" "$in/not_a_dir/d: cannot create" \
   detect "$in/missing.ply" --out "$in/not_a_dir/d"
+expect_error "detect: --svg in a missing directory" "$in/no_dir/v.svg: cannot create the output file" \
+  detect "$good" --out "$in/d_svg" --svg "$in/no_dir/v.svg"
+if [ ! -e "$in/d_svg" ]; then pass "detect: a bad --svg creates no directory"; else fail "detect: bad --svg" "created $in/d_svg"; fi
 # With the default directory, named after the cloud, a missing cloud is the error.
 expect_error "detect: missing cloud" "$in/missing.ply: no such file" detect "$in/missing.ply"
 if [ ! -e "$in/missing.holes" ]; then pass "detect: missing cloud creates no directory"; else fail "detect: missing cloud" "created $in/missing.holes"; fi
@@ -394,8 +411,8 @@ if [ "$rc" -ne 0 ]; then
 else
   check=$(check_detect_dir "$in/det/cloud.holes" "$n" "$(tail -n 1 "$tmp/out")" 2)
   if [ "$check" = ok ]; then pass "detect: default directory NAME.holes, four consistent files"; else fail "detect: default directory" "$check"; fi
-  if [ "$(json_field beta1)" = 1 ] && [ "$(json_field holes)" -ge 1 ]; then
-    pass "detect: beta1 = 1, at least one hole"
+  if [ "$(json_field betti_1)" = 1 ] && [ "$(json_field holes)" -ge 1 ]; then
+    pass "detect: betti_1 = 1, at least one hole"
   else
     fail "detect: the hole" "$(tail -n 1 "$tmp/out")"
   fi
@@ -436,14 +453,18 @@ else
   check=$(python3 - "$in/det/options/report.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
+o = d["options"]
+got = {"method": o["method"], "boundary": o["boundary"], "threshold": o["threshold"],
+       "radius": o["neighborhood"]["epsilon"], "k": o["neighborhood"]["k"],
+       "default_radius": d["default_radius"], "betti_0": d["diagnostics"]["betti_0"],
+       "betti_1": d["diagnostics"]["betti_1"],
+       "surface_rule": o["hole_classification"]["surface_rule"], "hole_plane": o["hole_plane"],
+       "warnings": isinstance(d["diagnostics"]["warnings"], list)}
 want = {"method": "feature", "boundary": "search", "threshold": 0.25, "radius": 2.2, "k": 8,
-        "default_radius": False, "beta0": None, "beta1": None}
-bad = {k: d.get(k) for k, v in want.items() if d.get(k) != v}
-bad.update({"chosen": h["chosen"] for h in d["holes"] if h["chosen"] != "search"})
-if d["classification"]["surface_rule"] != "parallel_chain":
-    bad["surface_rule"] = d["classification"]["surface_rule"]
-if d["hole_plane"] != "boundary" or not isinstance(d["warnings"], list):
-    bad["hole_plane/warnings"] = [d["hole_plane"], d["warnings"]]
+        "default_radius": False, "betti_0": None, "betti_1": None,
+        "surface_rule": "parallel_chain", "hole_plane": "boundary", "warnings": True}
+bad = {k: got[k] for k, v in want.items() if got[k] != v}
+bad.update({"chosen": h["chosen"] for h in d["loops"] if h["chosen"] != "search"})
 print("ok" if not bad else json.dumps(bad))
 PY
 )
@@ -538,8 +559,8 @@ expect_betti() {
   run betti "$@"
   if [ "$rc" -ne 0 ]; then
     fail "$name" "exit code $rc: $(head -c 400 "$tmp/err")"
-  elif [ "$(json_field beta0)" != "$b0" ] || [ "$(json_field beta1)" != "$b1" ]; then
-    fail "$name" "beta0 $(json_field beta0), beta1 $(json_field beta1), expected $b0, $b1"
+  elif [ "$(json_field betti_0)" != "$b0" ] || [ "$(json_field betti_1)" != "$b1" ]; then
+    fail "$name" "betti_0 $(json_field betti_0), betti_1 $(json_field betti_1), expected $b0, $b1"
   elif ! grep -Eq -- "$pattern" "$tmp/err" && ! { [ "$pattern" = '^$' ] && [ ! -s "$tmp/err" ]; }; then
     fail "$name" "stderr does not match /$pattern/: $(head -c 400 "$tmp/err")"
   else
@@ -551,8 +572,8 @@ whole_cloud="warning: --radius 1e\+09 spans the whole cloud: every pair of point
 # Coordinates near 1e9 (doubles): the same complex, the same boundary points and loops as the
 # cloud at the origin.
 run betti "$in/offset_1e9.ply"
-offset_result=$(json_result | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("beta0","beta1","edges","triangles","essential_edges")])')
-reference_result=$(echo "$reference" | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("beta0","beta1","edges","triangles","essential_edges")])')
+offset_result=$(json_result | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("betti_0","betti_1","edges","triangles","essential_edges")])')
+reference_result=$(echo "$reference" | python3 -c 'import json,sys; d=json.load(sys.stdin); print([d[k] for k in ("betti_0","betti_1","edges","triangles","essential_edges")])')
 if [ "$rc" -eq 0 ] && [ "$offset_result" = "$reference_result" ]; then
   pass "offset 1e9: betti gives the complex of the cloud at the origin"
 else
@@ -567,7 +588,7 @@ expect_detect "offset 1e9: detect gives the boundary points and loops of the clo
 expect_error "identical points: betti" "identical.xyz: the average spacing is 0 \(each point coincides with its 6 nearest neighbours\); pass --radius" \
   betti "$in/identical.xyz"
 expect_error "identical points: detect" "identical.xyz: the average spacing is 0" detect "$in/identical.xyz" --out "$in/d_identical"
-expect_betti "identical points, --radius 1: betti beta0 = 1, beta1 = 0, a warning" 1 0 \
+expect_betti "identical points, --radius 1: betti betti_0 = 1, betti_1 = 0, a warning" 1 0 \
   "warning: --radius 1 spans the whole cloud" "$in/identical.xyz" --radius 1 -q
 expect_detect "identical points, --radius 1: detect finds no loop" \
   "(loops or boundary) and 'loops %s' % loops" detect "$in/identical.xyz" --radius 1 -q --out "$in/d_identical"
@@ -579,19 +600,19 @@ expect_error "tiny span: betti" "tiny_span.xyz: the coordinates span only 9e-300
   betti "$in/tiny_span.xyz"
 
 # Collinear points: connected, no loop.
-expect_betti "collinear: betti beta0 = 1, beta1 = 0" 1 0 '^$' "$in/collinear.xyz" -q
+expect_betti "collinear: betti betti_0 = 1, betti_1 = 0" 1 0 '^$' "$in/collinear.xyz" -q
 expect_detect "collinear: detect finds no loop" "(loops or boundary) and 'loops %s' % loops" \
   detect "$in/collinear.xyz" -q --out "$in/d_collinear"
 
 # An exact 30 x 30 grid (ids i * 30 + j): every distance ties; one outer loop on the border.
-expect_betti "flat grid: betti beta0 = 1, beta1 = 0" 1 0 '^$' "$in/flat_grid.xyz" -q
+expect_betti "flat grid: betti betti_0 = 1, betti_1 = 0" 1 0 '^$' "$in/flat_grid.xyz" -q
 expect_detect "flat grid: detect finds one outer loop, within one spacing of the border" \
   "(len(loops) != 1 or loops[0][0] != 'outer' or len(loops[0][1]) < 100 or \
     any(min(i // 30, i % 30, 29 - i // 30, 29 - i % 30) > 1 for i in loops[0][1])) and 'loops %s' % loops" \
   detect "$in/flat_grid.xyz" -q --out "$in/d_grid"
 
 # Two copies of the cloud far apart: two components, and each copy has the loops of the other.
-expect_betti "two clusters: betti beta0 = 2, beta1 = 2" 2 2 '^$' "$in/two_clusters.ply" -q
+expect_betti "two clusters: betti betti_0 = 2, betti_1 = 2" 2 2 '^$' "$in/two_clusters.ply" -q
 expect_detect "two clusters: detect finds the same loops in both (ids shifted by $n)" \
   "(len(loops) != 4 or sorted(t for t, l in loops) != ['outer', 'outer', 'surface', 'surface'] or \
     sorted((t, canonical([i - $n for i in l])) for t, l in loops if min(l) >= $n) != \
@@ -609,9 +630,9 @@ if [ ! -e "$in/d_tiny" ] && [ ! -e "$in/d_tiny.txt" ]; then pass "tiny radius: n
 
 # A radius spanning a small cloud: the complete graph, allowed with a warning.
 run betti "$in/small_circle.xyz" --radius 1e9 -q
-if [ "$rc" -eq 0 ] && [ "$(json_field beta0)" = 1 ] && [ "$(json_field beta1)" = 0 ] &&
+if [ "$rc" -eq 0 ] && [ "$(json_field betti_0)" = 1 ] && [ "$(json_field betti_1)" = 0 ] &&
   [ "$(json_field edges)" = 780 ] && grep -Eq -- "$whole_cloud" "$tmp/err"; then
-  pass "huge radius: betti on 40 points gives the complete graph (780 edges), beta1 = 0, a warning"
+  pass "huge radius: betti on 40 points gives the complete graph (780 edges), betti_1 = 0, a warning"
 else
   fail "huge radius: betti" "rc $rc: $(tail -n 1 "$tmp/out" | head -c 300) $(head -c 300 "$tmp/err")"
 fi
@@ -635,12 +656,12 @@ more_than_taken() { python3 -c 'import sys; print(int((float(sys.argv[1]) + floa
 # default radius; detect (k = 24) about 10 MB more for the k nearest.
 expect_error "--max-memory: the default radius refused, a smaller one named" \
   "the default radius \(2.5 x spacing, about [0-9.]+\) would need about [0-9.]+ MB for an estimated [0-9.e+]+ edges, more than the memory budget of [0-9.]+ MB \(--max-memory\); a --radius up to about [0-9.]+ fits$" \
-  betti "$in/medium.ply" --max-memory "$(more_than_taken 9)"
+  betti "$in/medium.ply" --k 12 --max-memory "$(more_than_taken 9)"
 named=$(grep -o 'up to about [0-9.]*' "$tmp/err" | grep -o '[0-9.]*$')
 # Half a MB more: what the program takes varies by that much between runs. The estimate accepts
 # the radius named; in a sanitizer build (whose allocations are larger than the estimate counts)
 # the guard may then stop the run.
-run betti "$in/medium.ply" --radius "$named" --max-memory "$(more_than_taken 9.5)" -q
+run betti "$in/medium.ply" --k 12 --radius "$named" --max-memory "$(more_than_taken 9.5)" -q
 if [ "$rc" -eq 0 ] || { [ "$rc" -eq 2 ] && grep -q "the run grew past the memory budget" "$tmp/err"; }; then
   pass "--max-memory: the estimate accepts the radius named"
 else
@@ -854,8 +875,8 @@ if [ "$rc" -eq 0 ] && grep -Eq '^holes3d [0-9]+\.[0-9]+\.[0-9]+' "$tmp/out"; the
 
 if [ -n "$data_dir" ]; then
   run betti "$data_dir/plane_holes.ply"
-  if [ "$rc" -eq 0 ] && [ "$(json_field beta0)" = 1 ] && [ "$(json_field beta1)" = 3 ]; then
-    pass "bundled example: beta0 = 1, beta1 = 3"
+  if [ "$rc" -eq 0 ] && [ "$(json_field betti_0)" = 1 ] && [ "$(json_field betti_1)" = 3 ]; then
+    pass "bundled example: betti_0 = 1, betti_1 = 3"
   else
     fail "bundled example" "rc $rc: $(tail -n 1 "$tmp/out") $(head -c 300 "$tmp/err")"
   fi
@@ -908,14 +929,33 @@ print("ok" if ok else "bad")
 PYEOF
 )
 if [ "$gt_check" = ok ]; then pass "generate: the ground truth fits the cloud"; else fail "generate: ground truth" "$gt_check"; fi
-expect_error "generate: unknown kind lists the kinds" "KIND: must be one of plane_holes.*mug; got 'cube'" generate cube --out "$gen/d.ply"
+expect_error "generate: unknown kind lists the kinds" "KIND: must be one of plane_holes.*thick_pipe; got 'cube'" generate cube --out "$gen/d.ply"
 expect_error "generate: too few points" "--points: must be between 500 and" generate pipe --points 10 --out "$gen/d.ply"
 expect_error "generate: too many points" "--points: must be between 500 and" generate pipe --points 20000000 --out "$gen/d.ply"
 expect_error "generate: negative noise" "--noise: must be between 0 and 1" generate pipe --noise -0.5 --out "$gen/d.ply"
 expect_error "generate: bad seed" "--seed: must be an integer >= 0" generate pipe --seed x --out "$gen/d.ply"
 expect_error "generate: --out must be a .ply" "--out: must name a FILE.ply" generate pipe --out "$gen/d.txt"
 expect_error "generate: unwritable --out" "cannot create the output file" generate pipe --out "$gen/missing/d.ply"
+expect_error "generate: an option the kind does not take" "--view-angle: applies to the scans" generate pipe --view-angle 10 --out "$gen/d.ply"
+expect_error "generate: scan lines need a sensor" "--sampling: scanlines applies to the scans" generate mug --sampling scanlines --out "$gen/d.ply"
+expect_error "generate: unknown sampling" "--sampling: must be one of uniform, grid, scanlines" generate pipe --sampling poisson --out "$gen/d.ply"
+expect_error "generate: view angle out of range" "--view-angle: must be between 0 and 55 degrees for torus_scan, got 70" generate torus_scan --view-angle 70 --out "$gen/d.ply"
+expect_error "generate: view angle not a number" "--view-angle: 'x' is not a number" generate torus_scan --view-angle x --out "$gen/d.ply"
+expect_error "generate: sensor inside the object" "--perspective: must be between 2 and 1000" generate torus_scan --perspective 0.5 --out "$gen/d.ply"
+expect_error "generate: bend out of range" "--bend: must be between 0 and 180 degrees" generate bent_pipe --bend 200 --out "$gen/d.ply"
+expect_error "generate: holes that do not fit" "--holes: 40 small holes do not fit" generate plate_drilled_scan --points 500 --holes 40 --out "$gen/d.ply"
+expect_error "generate: a grazing limit across the plate's side" "--view-angle: the grazing limit of this sensor crosses" generate plate_drilled_scan --view-angle 28.5 --perspective 2 --out "$gen/d.ply"
 if [ -z "$(ls "$gen" | grep -v '^[abc]\.')" ]; then pass "generate: failed runs leave no files"; else fail "generate: failed runs leave files" "$(ls "$gen")"; fi
+# Scan lines, a pinhole, shape options: the same arguments write the same bytes, and the ground
+# truth records the options.
+for copy in e f; do
+  run generate torus_scan --sampling scanlines --view-angle 45 --perspective 3 --points 2000 --seed 2 --out "$gen/$copy.ply"
+done
+if [ "$rc" -eq 0 ] && cmp -s "$gen/e.ply" "$gen/f.ply" && grep -q '"generator":"holes3d generate torus_scan --sampling scanlines --view-angle 45 --perspective 3"' "$gen/f.gt.json"; then
+  pass "generate: scan lines and a pinhole, reproducible and recorded"
+else
+  fail "generate: scan lines and a pinhole" "rc $rc or files differ or generator missing"
+fi
 if [ -n "$data_dir" ]; then
   # The bundled generated examples (commands in data/README.md) are reproducible byte for byte.
   for kind in plate_drilled_scan torus_full; do

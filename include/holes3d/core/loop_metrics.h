@@ -5,6 +5,7 @@
 
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/types.h>
+#include <holes3d/internal/surface_patch.h>
 
 #include <array>
 #include <cstddef>
@@ -12,8 +13,10 @@
 
 namespace holes3d {
 
+/// The measures of one loop on its least-squares plane.
 struct Loop_metrics
 {
+  /// Its number of vertices.
   std::size_t vertex_count = 0;
   /// Mean boundary probability Pi over the loop's vertices.
   double mean_probability = 0;
@@ -32,6 +35,7 @@ struct Loop_metrics
   /// loop along its axis (a tube's end). `data_side_spread` is the mean of |s|: a sliver
   /// between two strands of one rim band has data on both sides, mean near 0 and spread high.
   double data_side = 0;
+  /// See data_side.
   double data_side_spread = 0;
   /// Radius of the largest empty circle centred inside the projected loop: the distance from
   /// the best Voronoi vertex inside to the nearest projected loop vertex or interior point. The
@@ -39,6 +43,9 @@ struct Loop_metrics
   /// random sampling or a sliver. Computed only when interior_occupancy <= 1/2 (0 otherwise: an
   /// outer border has no gap of its own).
   double empty_radius = 0;
+  /// The centre of that circle on the loop's plane: the middle of the hole. plane_point when
+  /// empty_radius is 0.
+  std::array<double, 3> centre{};
   /// Sum of the edge lengths, the closing edge included.
   double length = 0;
   /// Area of the projected polygon (shoelace formula, absolute value).
@@ -51,6 +58,7 @@ struct Loop_metrics
   bool closed = false;
   /// The least-squares plane of the loop's vertices: a point on it and its unit normal.
   std::array<double, 3> plane_point{};
+  /// See plane_point.
   std::array<double, 3> plane_normal{};
 };
 
@@ -63,6 +71,12 @@ Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_gr
                           const std::vector<double>& probabilities,
                           const std::vector<Point_id>& loop, double spacing,
                           double closure_distance);
+
+/// The same with `marks` (one per point, clear) reused across calls instead of allocated.
+Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_graph& graph,
+                          const std::vector<double>& probabilities,
+                          const std::vector<Point_id>& loop, double spacing,
+                          double closure_distance, internal::Point_marks& marks);
 
 } // namespace holes3d
 

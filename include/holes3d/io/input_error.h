@@ -31,9 +31,13 @@ struct Input_location
 class Input_error : public std::runtime_error
 {
 public:
+  /// what() is "path: detail".
   Input_error(const std::string& path, const std::string& detail, Input_location location = {});
+  /// The file.
   const std::string& path() const { return path_; }
+  /// What is wrong with it, with the place when it is known.
   const std::string& detail() const { return detail_; }
+  /// The place in the file, field by field.
   const Input_location& location() const { return location_; }
 
 private:

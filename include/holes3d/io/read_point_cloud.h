@@ -39,8 +39,8 @@ Point_coordinates read_points(const std::string& path);
 /// normalised, not oriented).
 struct Point_cloud
 {
-  Point_coordinates points;
-  std::optional<Normal_vectors> normals;
+  Point_coordinates points;              ///< in file order
+  std::optional<Normal_vectors> normals; ///< one per point, when the file has them
 };
 
 /// As read_points, and the normals the file gives: the PLY vertex properties nx, ny, nz (any
