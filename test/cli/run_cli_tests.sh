@@ -782,10 +782,10 @@ expect_write_failure() {
     pass "$name"
   fi
 }
-# ulimit -f counts 1024-byte blocks: points.ply of $medium_n points (24 bytes each) is larger.
+# ulimit -f counts 1024-byte blocks: report.json and points.ply of $medium_n points are larger.
 (ulimit -f 40 && exec "$bin" detect "$in/medium.ply" -q --out "$in/fault/earlier") >"$tmp/out" 2>"$tmp/err"
 rc=$?
-expect_write_failure "detect: ulimit -f 40 keeps the earlier result" "points.ply: write failed: File too large" "$in/fault/earlier" kept
+expect_write_failure "detect: ulimit -f 40 keeps the earlier result" "$in/fault/earlier/(report.json|points.ply): write failed: File too large$" "$in/fault/earlier" kept
 (ulimit -f 40 && exec "$bin" detect "$in/medium.ply" -q --out "$in/fault/new/sub") >"$tmp/out" 2>"$tmp/err"
 rc=$?
 expect_write_failure "detect: ulimit -f 40 removes the directories it created" "File too large" "$in/fault/new" created
