@@ -10,7 +10,8 @@
 
 namespace holes3d::cli {
 
-/// Installs the handlers (once, at the start of main).
+/// Installs the handlers (once, at the start of main), and ignores SIGXFSZ so that a write
+/// beyond the file-size limit fails like a full disk.
 void install_interruption_handlers();
 
 /// A path removed if the process is interrupted, until released: a file, or a directory
@@ -32,6 +33,11 @@ private:
   std::size_t slot_;
   bool released_ = false;
 };
+
+/// Writes `message` to stderr and ends the process with `status`, after removing what is
+/// registered as an interruption does; from any thread. Returns false, doing nothing, while a
+/// set of files is being published (Interruption_deferred): the caller may try again later.
+bool end_run(int status, const std::string& message) noexcept;
 
 /// While alive, a signal only is noted; the destructor then acts on it.
 class Interruption_deferred

@@ -3,8 +3,11 @@
 #include <holes3d/core/boundary_graph.h>
 #include <holes3d/core/loop_extraction.h>
 
+#include <holes3d/internal/clamped_index.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace holes3d::internal {
 
@@ -32,8 +35,8 @@ border_chains(const Boundary_graph& graph, const Detection_options& options, dou
   const bool cover = options.chain_rule == Chain_rule::chain_cover;
   const double factor =
       cover ? std::max(1.0, options.chain_cover_factor * irregularity) : options.open_chain_factor;
-  const auto vertices =
-      static_cast<std::size_t>(std::ceil(factor * double(graph.minimum_loop_edges())));
+  const std::size_t vertices = clamped_index(std::ceil(factor * double(graph.minimum_loop_edges())),
+                                             std::numeric_limits<Point_id>::max());
   return cover ? extract_chain_cover(graph, vertices) : extract_open_chains(graph, vertices);
 }
 
