@@ -15,6 +15,7 @@ option(HOLES3D_BUILD_PEERS "Build the PCL and Open3D boundary estimators benchma
 option(HOLES3D_WERROR "Treat warnings in holes3d's own code as errors" OFF)
 option(HOLES3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HOLES3D_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(HOLES3D_BUILD_PYTHON "Build the Python module (python/; pybind11-dev, python3-dev)" OFF)
 
 # CGAL is header-only; it adds -frounding-math itself. TBB gives the parallel paths.
 find_package(CGAL 5.5 REQUIRED)
@@ -81,6 +82,9 @@ if(HOLES3D_BUILD_PEERS)
 endif()
 if(HOLES3D_BUILD_FUZZERS)
   add_subdirectory(fuzz)
+endif()
+if(HOLES3D_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Installed CMake package: find_package(holes3d) gives holes3d::holes3d.

@@ -7,3 +7,5 @@ add_library(holes3d_tools STATIC ${HOLES3D_TOOLS_SOURCES})
 target_include_directories(holes3d_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(holes3d_tools PUBLIC holes3d holes3d_io
                                     PRIVATE holes3d_warnings nlohmann_json::nlohmann_json)
+# The Python module links it.
+set_target_properties(holes3d_tools PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -6,6 +6,7 @@
 #include "run_record.h"
 
 #include <holes3d/core/detection.h>
+#include <holes3d/tools/detection_files.h>
 
 #include <string>
 #include <vector>
@@ -13,8 +14,8 @@
 namespace holes3d::cli {
 
 /// The names of the files other commands read back (evaluate --detected).
-constexpr const char* boundary_file_name = "boundary.txt";
-constexpr const char* loops_file_name = "loops.txt";
+using tools::boundary_file_name;
+using tools::loops_file_name;
 
 struct Output_file_description
 {

@@ -155,7 +155,7 @@ def main():
         fewer = write(os.path.join(tmp, "fewer.gt.json"), json.dumps(dict(truth, n_points=len(points) + 1)))
         expect_error(binary, "point count differs from the cloud", ["grid.xyz", "ground truth"],
                      "--gt", fewer, "--detected", perfect)
-        expect_error(binary, "missing detection directory", ["--detected", "not a directory"],
+        expect_error(binary, "missing detection directory", ["none: not a directory"],
                      "--gt", gt, "--detected", os.path.join(tmp, "none"))
         empty_dir = os.path.join(tmp, "empty_dir")
         os.mkdir(empty_dir)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 
 namespace holes3d::tools {
@@ -124,6 +125,28 @@ std::vector<Scored_loop> read_loops_file(const std::string& path, std::size_t po
   if (loops.empty())
     warnings.push_back(path + ": no loops (empty detection)");
   return loops;
+}
+
+Detection_files read_detection_directory(const std::string& directory, std::size_t point_count,
+                                         std::vector<std::string>& warnings)
+{
+  const std::filesystem::path path(directory);
+  std::error_code error;
+  if (!std::filesystem::is_directory(path, error))
+    throw Input_error(directory, "not a directory");
+  const std::string boundary_path = (path / boundary_file_name).string();
+  const std::string loops_path = (path / loops_file_name).string();
+  const bool has_boundary = std::filesystem::exists(boundary_path, error);
+  const bool has_loops = std::filesystem::exists(loops_path, error);
+  if (!has_boundary && !has_loops)
+    throw Input_error(directory, std::string("holds neither ") + boundary_file_name + " nor " +
+                                     loops_file_name);
+  Detection_files files;
+  if (has_boundary)
+    files.boundary = read_boundary_file(boundary_path, point_count, warnings);
+  if (has_loops)
+    files.loops = read_loops_file(loops_path, point_count, warnings);
+  return files;
 }
 
 } // namespace holes3d::tools

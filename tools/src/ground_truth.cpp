@@ -236,4 +236,22 @@ Ground_truth_file read_ground_truth(const std::string& path)
   return file;
 }
 
+Ground_truth_scene read_ground_truth_scene(const std::string& path, const std::string& cloud)
+{
+  Ground_truth_file truth = read_ground_truth(path);
+  Ground_truth_scene scene;
+  scene.ground_truth = std::move(truth.ground_truth);
+  scene.cloud = cloud.empty() ? truth.cloud : cloud;
+  if (scene.cloud.empty())
+    throw Input_error(path, "names no cloud; pass --cloud");
+  scene.points = read_points(scene.cloud);
+  if (scene.points.size() != truth.point_count)
+    throw Input_error(scene.cloud, "has " + std::to_string(scene.points.size()) +
+                                       " points but the ground truth " + path + " says " +
+                                       std::to_string(truth.point_count));
+  if (scene.points.size() < 2)
+    throw Input_error(scene.cloud, "only 1 point; at least 2 are needed for a spacing");
+  return scene;
+}
+
 } // namespace holes3d::tools

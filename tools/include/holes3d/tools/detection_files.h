@@ -8,10 +8,15 @@
 #include <holes3d/tools/evaluation.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace holes3d::tools {
+
+/// The names holes3d detect gives them in its output directory.
+constexpr const char* boundary_file_name = "boundary.txt";
+constexpr const char* loops_file_name = "loops.txt";
 
 /// The indices of a boundary file, ascending, duplicates removed (and reported in `warnings`).
 /// \throws holes3d::Input_error naming the file and line of a token that is not an integer
@@ -24,6 +29,19 @@ std::vector<Point_id> read_boundary_file(const std::string& path, std::size_t po
 /// \throws holes3d::Input_error for an unknown type, a bad index (as read_boundary_file) or a
 ///         loop without indices.
 std::vector<Scored_loop> read_loops_file(const std::string& path, std::size_t point_count,
+                                         std::vector<std::string>& warnings);
+
+/// What a detection directory holds: its boundary file and / or its loops file.
+struct Detection_files
+{
+  std::optional<std::vector<Point_id>> boundary;
+  std::optional<std::vector<Scored_loop>> loops;
+};
+
+/// The boundary.txt and loops.txt of `directory` (a detect output directory), those present.
+/// \throws holes3d::Input_error if `directory` is not a directory or holds neither, or as
+///         read_boundary_file and read_loops_file.
+Detection_files read_detection_directory(const std::string& directory, std::size_t point_count,
                                          std::vector<std::string>& warnings);
 
 } // namespace holes3d::tools
