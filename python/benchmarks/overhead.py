@@ -68,17 +68,23 @@ def main():
                   f"points{'' if same else ' (DIFFERENT from the core run)'}", flush=True)
             del detection
 
-    start = time.perf_counter()
-    copy = np.array(points, copy=True)
-    copy_seconds = time.perf_counter() - start
-    del copy
+    # What the module adds before the core starts: checking and copying the array. A call the
+    # core refuses at its first check (the threshold) does only that.
+    conversions = []
+    for _ in range(5):
+        start = time.perf_counter()
+        try:
+            holes3d.detect(points, threshold=2.0)
+        except ValueError:
+            conversions.append(time.perf_counter() - start)
     core_median, module_median = statistics.median(core), statistics.median(module)
     print(f"points {len(points)}, threads {args.threads or 'all'}, {args.repeat} runs each")
     print(f"core   median {core_median:.3f} s, min {min(core):.3f} s")
     print(f"module median {module_median:.3f} s, min {min(module):.3f} s")
     print(f"overhead: medians {100 * (module_median / core_median - 1):+.2f} %, "
           f"minima {100 * (min(module) / min(core) - 1):+.2f} %")
-    print(f"(one copy of the (n, 3) float64 array takes {1000 * copy_seconds:.1f} ms)")
+    print(f"the array's check and copy into the core: {1000 * min(conversions):.1f} ms "
+          f"({100 * min(conversions) / core_median:.2f} % of the core's median)")
 
 
 if __name__ == "__main__":
