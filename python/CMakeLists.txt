@@ -2,6 +2,14 @@
 # core: build/python/holes3d.*.so, so that PYTHONPATH=build/python finds it; installed into
 # PREFIX/lib/python3.X/dist-packages (on the default path of Debian's python3 for the prefixes
 # /usr/local and /usr).
+# Not in the sanitized build (HOLES3D_SANITIZE): an ASan-instrumented extension loads only into an
+# interpreter started with libasan preloaded, and then reports the interpreter's own leaks; the
+# Release build (scripts/check) builds and tests the module.
+if(HOLES3D_SANITIZE)
+  message(WARNING "HOLES3D_SANITIZE: the Python module (HOLES3D_BUILD_PYTHON) is not built")
+  return()
+endif()
+
 # Debian's python3 (NumPy, pytest): the python3 first on PATH may be another interpreter.
 set(HOLES3D_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 set(Python3_EXECUTABLE ${HOLES3D_PYTHON})

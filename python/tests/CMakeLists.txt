@@ -1,10 +1,5 @@
 # The module's tests (pytest, Debian's python3-pytest) against the command line on the bundled
-# data. Not in the sanitized build: an ASan-instrumented extension needs libasan preloaded into
-# the interpreter; the Release build runs them.
-if(HOLES3D_SANITIZE)
-  message(STATUS "HOLES3D_SANITIZE: the Python module's tests are not registered")
-  return()
-endif()
+# data.
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
                 RESULT_VARIABLE pytest_missing OUTPUT_QUIET ERROR_QUIET)
 if(pytest_missing)
