@@ -1,7 +1,6 @@
 #include "arrays.h"
 
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -21,11 +20,11 @@ std::string shape_text(const py::array& array)
   return text + (array.ndim() == 1 ? ",)" : ")");
 }
 
-std::string number_text(double value)
+constexpr const char* axis_names[] = {"x", "y", "z"};
+
+std::string non_finite_name(double value)
 {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
+  return std::isnan(value) ? "NaN" : "infinite";
 }
 
 template <class Float>
@@ -73,25 +72,42 @@ Point_coordinates rows_from_array(py::handle object, const char* name)
     copy_rows<double>(array, rows);
   else
     copy_rows<float>(array, rows);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::array<double, 3>& row = rows[i];
-    if (!std::isfinite(row[0]) || !std::isfinite(row[1]) || !std::isfinite(row[2]))
-      throw std::invalid_argument(what + ": row " + std::to_string(i) + " is not finite: (" +
-                                  number_text(row[0]) + ", " + number_text(row[1]) + ", " +
-                                  number_text(row[2]) + ")");
-  }
   return rows;
 }
 
+// The checks and words of the command line's reader (read_point_cloud.cpp), "points" or
+// "normals" in place of the file's name, without its line numbers.
 Point_coordinates points_from_array(py::handle object)
 {
   Point_coordinates points = rows_from_array(object, "points");
-  // The command line's rule (and its words), so that both refuse the same clouds.
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t c = 0; c < 3; ++c)
+      if (!std::isfinite(points[i][c]))
+        throw std::invalid_argument("points: point " + std::to_string(i) + ": coordinate " +
+                                    axis_names[c] + " is " + non_finite_name(points[i][c]));
   if (points.size() < 3)
     throw std::invalid_argument("points: only " + std::to_string(points.size()) +
                                 (points.size() == 1 ? " point" : " points") +
                                 "; at least 3 are needed");
   return points;
+}
+
+Normal_vectors normals_from_array(py::handle object, std::size_t point_count)
+{
+  Normal_vectors normals = rows_from_array(object, "normals");
+  if (normals.size() != point_count)
+    throw std::invalid_argument("normals: " + std::to_string(normals.size()) + " rows for " +
+                                std::to_string(point_count) + " points");
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const std::array<double, 3>& n = normals[i];
+    for (std::size_t c = 0; c < 3; ++c)
+      if (!std::isfinite(n[c]))
+        throw std::invalid_argument("normals: point " + std::to_string(i) + ": normal n" +
+                                    axis_names[c] + " is " + non_finite_name(n[c]));
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0)
+      throw std::invalid_argument("normals: point " + std::to_string(i) + ": the normal is zero");
+  }
+  return normals;
 }
 
 py::array_t<double> array_owning(std::vector<std::array<double, 3>>&& rows)

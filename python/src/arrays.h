@@ -3,6 +3,7 @@
 #ifndef HOLES3D_PYTHON_ARRAYS_H
 #define HOLES3D_PYTHON_ARRAYS_H
 
+#include <holes3d/core/normals.h>
 #include <holes3d/core/types.h>
 
 #include <pybind11/numpy.h>
@@ -21,11 +22,17 @@ namespace py = pybind11;
 /// makes one of without a conversion of type, e.g. a list of float triples), copied into the
 /// core's coordinates: the core owns its points (a float64 array is copied with one memcpy).
 /// \throws std::invalid_argument (ValueError) naming `name` for another shape, type or layout,
-///         a value that is NaN or infinite, or more than 2^32 - 1 rows.
+///         or more than 2^32 - 1 rows.
 Point_coordinates rows_from_array(py::handle object, const char* name);
 
-/// The points of a cloud, as rows_from_array; at least 3 of them, as the command line demands.
+/// The points of a cloud, as rows_from_array, refused as the command line refuses a file's: a
+/// coordinate that is NaN or infinite, fewer than 3 points.
 Point_coordinates points_from_array(py::handle object);
+
+/// The normals of `point_count` points, as rows_from_array, refused as the command line
+/// refuses a file's: a component that is NaN or infinite, a zero normal; and a row count that
+/// is not `point_count`.
+Normal_vectors normals_from_array(py::handle object, std::size_t point_count);
 
 /// A read-only array of `shape` over `data`, which `owner` keeps alive.
 template <class T>

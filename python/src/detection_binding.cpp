@@ -147,12 +147,8 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
 
   const Point_coordinates points = points_from_array(points_object);
   std::optional<Normal_vectors> normals;
-  if (!normals_object.is_none()) {
-    normals = rows_from_array(normals_object, "normals");
-    if (normals->size() != points.size())
-      throw std::invalid_argument("normals: " + std::to_string(normals->size()) + " rows for " +
-                                  std::to_string(points.size()) + " points");
-  }
+  if (!normals_object.is_none())
+    normals = normals_from_array(normals_object, points.size());
 
   Run_control control(threads, std::move(progress));
   Python_detection result;
@@ -485,11 +481,14 @@ void bind_detection(py::module_& m)
           },
           "Dict of seconds per stage, in run order, and \"total\": the whole call.")
       .def_property_readonly(
-          "beta0", [](py::object self) { return self.attr("betti_0"); }, "Alias of betti_0.")
+          "beta0", [](py::object self) { return self.attr("betti_0"); },
+          "The Betti number b0 (issue 14's name; report.json and the C++ library say betti_0).")
       .def_property_readonly(
-          "beta1", [](py::object self) { return self.attr("betti_1"); }, "Alias of betti_1.")
+          "beta1", [](py::object self) { return self.attr("betti_1"); },
+          "The Betti number b1 (issue 14's name; report.json and the C++ library say betti_1).")
       .def_property_readonly(
-          "parameters", [](py::object self) { return self.attr("options"); }, "Alias of options.")
+          "parameters", [](py::object self) { return self.attr("options"); },
+          "The options dict (issue 14's name; report.json says options).")
       .def("__repr__", &detection_repr);
 
   std::string doc = detect_doc;

@@ -118,8 +118,10 @@ void bind_topology(py::module_& m)
           "seconds",
           [](const Betti_numbers& b) { return seconds_dict(b.seconds, b.total_seconds); },
           "Dict of seconds per stage and \"total\": the whole call.")
-      .def_readonly("beta0", &Betti_numbers::betti_0, "Alias of betti_0.")
-      .def_readonly("beta1", &Betti_numbers::betti_1, "Alias of betti_1.")
+      .def_readonly("beta0", &Betti_numbers::betti_0,
+                    "The Betti number b0 (issue 14's name; holes3d betti says betti_0).")
+      .def_readonly("beta1", &Betti_numbers::betti_1,
+                    "The Betti number b1 (issue 14's name; holes3d betti says betti_1).")
       .def("__repr__", [](const Betti_numbers& b) {
         return "<holes3d.Betti_numbers betti_0=" + std::to_string(b.betti_0) +
                " betti_1=" + std::to_string(b.betti_1) + ">";

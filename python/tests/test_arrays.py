@@ -1,5 +1,7 @@
 """Arrays in and out: what detect accepts, what it refuses (ValueError, the command line's words
 where it has words for the same problem), and what it hands back."""
+import re
+
 import numpy as np
 import pytest
 
@@ -34,11 +36,40 @@ def test_non_contiguous_arrays_are_refused(plane):
     refused("normals: not C-contiguous", plane, np.ones((2 * len(plane), 3))[::2])
 
 
+def file_words(cli, tmp_path, rows):
+    """What `holes3d detect` says of an .xyz file of `rows`, without the file's name and line."""
+    path = tmp_path / "cloud.xyz"
+    path.write_text("".join(" ".join(str(v) for v in row) + "\n" for row in rows))
+    words = cli_error(cli, "detect", str(path), "--out", str(tmp_path / "out"))
+    assert words.startswith(f"{path}: "), words
+    return re.sub(r" \(line \d+\)", "", words[len(f"{path}: "):])
+
+
 @pytest.mark.parametrize("value", [np.nan, np.inf, -np.inf])
-def test_points_that_are_not_finite_are_refused(plane, value):
-    points = plane.copy()
+def test_points_that_are_not_finite_are_refused_with_the_command_lines_words(cli, tmp_path,
+                                                                            plane, value):
+    points = plane[:40].copy()
     points[17, 1] = value
-    refused(r"points: row 17 is not finite: \(", points)
+    words = file_words(cli, tmp_path, points)
+    assert words == f"point 17: coordinate y is {'NaN' if np.isnan(value) else 'infinite'}"
+    refused("^points: " + re.escape(words) + "$", points)
+    refused("^points: " + re.escape(words) + "$", points.astype(np.float32))
+    with pytest.raises(ValueError, match="^points: " + re.escape(words) + "$"):
+        holes3d.betti(points)
+
+
+@pytest.mark.parametrize("value, where", [(np.nan, 2), (np.inf, 0), (0.0, None)])
+def test_normals_that_give_no_direction_are_refused_with_the_command_lines_words(
+        cli, tmp_path, plane, value, where):
+    points = plane[:40]
+    normals = np.tile([0.0, 0.0, 1.0], (len(points), 1))
+    if where is None:
+        normals[5] = value
+    else:
+        normals[5, where] = value
+    words = file_words(cli, tmp_path, np.hstack([points, normals]))
+    assert words.startswith("point 5: "), words
+    refused("^normals: " + re.escape(words) + "$", points, normals)
 
 
 @pytest.mark.parametrize("count", [0, 1, 2])
@@ -59,12 +90,7 @@ def test_too_few_points_are_refused_with_the_command_lines_words(cli, tmp_path, 
 def test_normals_are_checked(plane):
     refused("normals: 10 rows for 7445 points", plane, np.ones((10, 3)))
     refused(r"normals: expected shape \(n, 3\)", plane, np.ones(len(plane)))
-    normals = np.ones_like(plane)
-    normals[5] = 0
-    with pytest.raises(ValueError, match="normal"):  # the core's message
-        holes3d.detect(plane, normals)
-    normals[5] = np.nan
-    refused("normals: row 5 is not finite", plane, normals)
+    refused("normals: dtype int64", plane, np.ones((len(plane), 3), dtype=np.int64))
 
 
 @pytest.mark.parametrize("keywords, match", [
