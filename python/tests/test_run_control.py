@@ -5,6 +5,7 @@ import subprocess
 import sys
 import textwrap
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -59,18 +60,28 @@ def test_an_exception_from_progress_cancels_the_run(plane):
 
 
 def test_the_gil_is_released_while_the_core_runs():
+    # No Python code runs inside a stage (progress is called between stages), so this thread's
+    # Python loop can tick in the middle of one only if the core does not hold the GIL.
     points = jittered_grid(150_000)
-    done = threading.Event()
-    worker = threading.Thread(target=lambda: (holes3d.detect(points, method="feature"),
-                                              done.set()))
+    starts = []  # (stage, when it started), and the end of the run
+
+    def work():
+        holes3d.detect(points, threads=1, progress=lambda stage, fraction: starts.append(
+            (stage, time.perf_counter())))
+        starts.append(("end", time.perf_counter()))
+
+    worker = threading.Thread(target=work)
+    ticks = []
     worker.start()
-    # Pure Python work: it runs only while the other thread does not hold the GIL.
-    steps = 0
-    while not done.is_set():
-        steps += 1
-        sum(range(100))
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
     worker.join()
-    assert steps > 1000
+    (stage, start), (_, end) = max(zip(starts, starts[1:]), key=lambda p: p[1][1] - p[0][1])
+    assert end - start > 0.05, starts  # long enough to see
+    quarter = (end - start) / 4  # more than the interpreter's switch interval (5 ms)
+    ticks = np.array(ticks)
+    inside = np.count_nonzero((ticks > start + quarter) & (ticks < end - quarter))
+    assert inside > 0, f"no Python ran during the middle half of stage {stage}"
 
 
 CTRL_C = textwrap.dedent("""
