@@ -17,7 +17,7 @@ import numpy as np
 try:
     import open3d as o3d
 except ImportError:
-    print("skipped: python3-open3d is not installed (apt-get install python3-open3d)")
+    print("SKIPPED: python3-open3d is not installed (apt-get install python3-open3d)")
     sys.exit(77)
 
 import holes3d

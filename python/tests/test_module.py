@@ -1,7 +1,10 @@
 """The module as a user meets it: help(), the installed copy, the Open3D example without Open3D."""
 import os
+import re
 import subprocess
 import sys
+
+import pytest
 
 import holes3d
 from conftest import data_path
@@ -24,6 +27,20 @@ def test_help_of_detect_says_what_each_field_means():
         assert f"  {parameter} " in doc
     for function in (holes3d.betti, holes3d.read_point_cloud, holes3d.evaluate):
         assert len(function.__doc__) > 300
+
+
+def test_detect_and_betti_have_the_signatures_of_issue_14(plane):
+    first = holes3d.detect.__doc__.splitlines()[0]
+    assert re.match(r"detect\(points: object, normals: object = None, \*, radius: Optional\[float\] "
+                    r"= None, k: Optional\[int\] = None, threshold: Optional\[float\] = None, "
+                    r"method: str = 'combined', .*threads: Optional\[int\] = None", first), first
+    assert holes3d.betti.__doc__.startswith(
+        "betti(points: object, radius: Optional[float] = None, k: Optional[int] = None, *")
+    # normals by position; the options only by name.
+    assert holes3d.detect(plane, None, k=24).k == 24
+    with pytest.raises(TypeError):
+        holes3d.detect(plane, None, 0.03)
+    assert holes3d.betti(plane, None, 24).k == 24
 
 
 def member_doc(cls, name):
@@ -53,4 +70,4 @@ def test_the_open3d_example_reports_a_skip_without_open3d():
                                                             EXAMPLE)
     done = subprocess.run([sys.executable, "-c", blocked], capture_output=True, text=True)
     assert done.returncode == 77, done.stdout + done.stderr
-    assert "skipped: python3-open3d is not installed" in done.stdout + done.stderr
+    assert "SKIPPED: python3-open3d is not installed" in done.stdout + done.stderr
