@@ -55,13 +55,17 @@ def main():
         # The module reads the same doubles the driver reads.
         points = np.fromfile(raw, dtype=np.float64).reshape(-1, 3)
 
-        core, module = [], []
+        core, module, inside = [], [], []
         for run in range(args.repeat):
             seconds, loops, boundary = driver_seconds(driver, raw, args.threads)
             core.append(seconds)
             start = time.perf_counter()
             detection = holes3d.detect(points, threads=args.threads)
             module.append(time.perf_counter() - start)
+            # In the same process, so that the machine's load cancels: the call minus the
+            # core's stages (check_detection_options alone runs outside them).
+            stages = sum(t for stage, t in detection.seconds.items() if stage != "total")
+            inside.append(module[-1] - stages)
             same = (len(detection.loops), len(detection.boundary_points)) == (loops, boundary)
             print(f"run {run + 1}: core {core[-1]:.3f} s, module {module[-1]:.3f} s, "
                   f"{len(detection.loops)} loops, {len(detection.boundary_points)} boundary "
@@ -83,6 +87,9 @@ def main():
     print(f"module median {module_median:.3f} s, min {min(module):.3f} s")
     print(f"overhead: medians {100 * (module_median / core_median - 1):+.2f} %, "
           f"minima {100 * (min(module) / min(core) - 1):+.2f} %")
+    print(f"the call minus the core's stages, same process: median {1000 * statistics.median(inside):.1f} ms "
+          f"({100 * statistics.median(inside) / module_median:.2f} % of the call), "
+          f"max {1000 * max(inside):.1f} ms")
     print(f"the array's check and copy into the core: {1000 * min(conversions):.1f} ms "
           f"({100 * min(conversions) / core_median:.2f} % of the core's median)")
 
