@@ -262,3 +262,34 @@ TEST_CASE("extract_topological_boundaries: rejects inputs that do not belong tog
   CHECK_THROWS_AS(extract_topological_boundaries(pipeline.points, pipeline.complex, unknown_edge),
                   std::invalid_argument);
 }
+
+TEST_CASE("extract_topological_boundaries: gaps narrower than min_hole_radius are no holes",
+          "[cycles]")
+{
+  const std::vector<test::Disc> holes = {{10, 10, 4}, {30, 12, 2}};
+  const Pipeline pipeline = run_pipeline(test::plane_with_holes(42, 1, holes, 5));
+  const auto all = extract_topological_boundaries(pipeline.points, pipeline.complex,
+                                                  pipeline.persistence, Execution::sequential);
+  const std::size_t n = pipeline.points.size();
+  const auto no_floor =
+      extract_topological_boundaries(pipeline.points, pipeline.complex, pipeline.persistence,
+                                     Execution::sequential, {}, std::vector<double>(n, 0.0));
+  REQUIRE(no_floor.size() == all.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    CHECK(same(all[i], no_floor[i]));
+  // Between the two holes' radii: only the wide hole is left.
+  const auto wide_only =
+      extract_topological_boundaries(pipeline.points, pipeline.complex, pipeline.persistence,
+                                     Execution::sequential, {}, std::vector<double>(n, 3.0));
+  std::size_t hole_count = 0;
+  for (const Topological_boundary& b : wide_only) {
+    hole_count += b.is_hole;
+    if (b.is_hole)
+      CHECK(b.empty_radius >= 3.0);
+  }
+  CHECK(hole_count == 1);
+  CHECK_THROWS_AS(extract_topological_boundaries(pipeline.points, pipeline.complex,
+                                                 pipeline.persistence, Execution::sequential, {},
+                                                 std::vector<double>(n - 1, 0.0)),
+                  std::invalid_argument);
+}

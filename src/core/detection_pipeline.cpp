@@ -85,8 +85,13 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
 
   internal::Topological_holes topology;
   if (options.method != Detection_method::feature) {
+    // The loop judgement's floor for a hole's empty radius (judge()), with a margin: the
+    // classes around narrower gaps would all be judged gaps of the sampling.
+    const double sampling_gap_factor =
+        0.9 * options.min_hole_radius_factor * diagnostics.sampling_irregularity;
     topology = internal::find_topological_holes(points, neighborhood, per_point.criteria,
-                                                options.reduction, execution, clock, 0.30, 0.55);
+                                                sampling_gap_factor, options.reduction, execution,
+                                                clock, 0.30, 0.55);
     if (!topology.completed)
       return cancelled(detection, clock);
     diagnostics.betti_0 = topology.betti_0;

@@ -208,6 +208,27 @@ Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex
   return analysis;
 }
 
+/// Removes the gaps narrower than the mean of `min_hole_radius` over their rim (all of them
+/// are kept when it is empty), and the region when no gap is left: a class around gaps of the
+/// sampling alone is no hole, and it must cost neither the matching (every polygon holds the
+/// sampling gaps around it, so each is found by many classes: 5000 classes and 350000 gaps on
+/// a 100k-point uniform plane) nor memory until the end.
+void drop_sampling_gaps(Cycle_analysis& analysis, const std::vector<double>& min_hole_radius)
+{
+  if (min_hole_radius.empty())
+    return;
+  const auto narrow = [&](const Gap& gap) {
+    double sum = 0;
+    for (Point_id p : gap.rim)
+      sum += min_hole_radius[p];
+    return gap.radius < sum / double(gap.rim.size());
+  };
+  analysis.gaps.erase(std::remove_if(analysis.gaps.begin(), analysis.gaps.end(), narrow),
+                      analysis.gaps.end());
+  if (analysis.gaps.empty())
+    analysis.region = Region();
+}
+
 /// Shares the holes out among the essential edges: a maximum matching of essential edges to
 /// holes they enclose (a gap of their polygon), by augmenting paths in edge order, each edge
 /// trying its gaps largest first. Two gaps are one hole when at least half the rim of the
@@ -521,7 +542,8 @@ void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& c
 std::vector<Topological_boundary>
 extract_topological_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
                                const Persistence& persistence, Execution execution,
-                               const std::vector<std::array<Point_id, 2>>& shortcut_vertices)
+                               const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
+                               const std::vector<double>& min_hole_radius)
 {
   if (points.size() != complex.number_of_vertices())
     throw std::invalid_argument("extract_topological_boundaries: the cloud has " +
@@ -538,6 +560,10 @@ extract_topological_boundaries(const Point_coordinates& points, const Rips_compl
     throw std::invalid_argument(
         "extract_topological_boundaries: " + std::to_string(shortcut_vertices.size()) +
         " shortcut vertex pairs for " + std::to_string(points.size()) + " points");
+  if (!min_hole_radius.empty() && min_hole_radius.size() != points.size())
+    throw std::invalid_argument(
+        "extract_topological_boundaries: " + std::to_string(min_hole_radius.size()) +
+        " minimal hole radii for " + std::to_string(points.size()) + " points");
   for (const std::array<Point_id, 2>& pair : shortcut_vertices)
     for (Point_id q : pair)
       if (q >= points.size())
@@ -557,6 +583,7 @@ extract_topological_boundaries(const Point_coordinates& points, const Rips_compl
   internal::parallel_for(k, execution, [&](std::size_t i) {
     analyses[i] =
         analyse_cycle(points, complex, forest, persistence.essential_edges[i], scratch.local());
+    drop_sampling_gaps(analyses[i], min_hole_radius);
   });
   const std::vector<std::uint32_t> matched = match_holes(analyses);
   std::vector<Topological_boundary> boundaries(k);

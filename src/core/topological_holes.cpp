@@ -11,8 +11,9 @@ namespace holes3d::internal {
 Topological_holes find_topological_holes(const Point_coordinates& points,
                                          const Neighborhood& neighborhood,
                                          const std::vector<Boundary_criteria>& criteria,
-                                         Reduction reduction, Execution execution,
-                                         Stage_clock& clock, double fraction, double share)
+                                         double min_hole_radius_factor, Reduction reduction,
+                                         Execution execution, Stage_clock& clock, double fraction,
+                                         double share)
 {
   Topological_holes result;
   // Shares of the three stages in the topology's time (measured at 1M points).
@@ -28,10 +29,13 @@ Topological_holes find_topological_holes(const Point_coordinates& points,
   if (!clock.start("cycles", fraction + 0.55 * share))
     return result;
   std::vector<std::array<Point_id, 2>> shortcuts(points.size());
-  for (std::size_t p = 0; p < points.size(); ++p)
+  std::vector<double> min_hole_radius(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
     shortcuts[p] = criteria[p].max_angle_vertices;
-  result.cycles =
-      extract_topological_boundaries(points, complex, persistence, execution, shortcuts);
+    min_hole_radius[p] = min_hole_radius_factor * criteria[p].mean_distance;
+  }
+  result.cycles = extract_topological_boundaries(points, complex, persistence, execution, shortcuts,
+                                                 min_hole_radius);
   result.cycles.erase(std::remove_if(result.cycles.begin(), result.cycles.end(),
                                      [](const Topological_boundary& b) { return !b.is_hole; }),
                       result.cycles.end());

@@ -23,12 +23,14 @@ struct Topological_holes
 };
 
 /// Times the stages "rips", "persistence" and "cycles" on `clock`, starting at `fraction` of
-/// the run and taking `share` of it.
+/// the run and taking `share` of it. Gaps narrower than `min_hole_radius_factor` x the mean
+/// r_p of their rim are sampling gaps: no class is a hole for them.
 Topological_holes find_topological_holes(const Point_coordinates& points,
                                          const Neighborhood& neighborhood,
                                          const std::vector<Boundary_criteria>& criteria,
-                                         Reduction reduction, Execution execution,
-                                         Stage_clock& clock, double fraction, double share);
+                                         double min_hole_radius_factor, Reduction reduction,
+                                         Execution execution, Stage_clock& clock, double fraction,
+                                         double share);
 
 } // namespace holes3d::internal
 

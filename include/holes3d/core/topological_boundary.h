@@ -48,15 +48,19 @@ struct Topological_boundary
 /// persistence.essential_edges. Geometric decisions (point in polygon, ray crossings) use
 /// CGAL's exact predicates on the projected coordinates. `shortcut_vertices`, when not empty
 /// (one pair per point: its max-angle vertices), constrict each B_min (section 5); a point's
-/// own id in its pair means no vertex.
+/// own id in its pair means no vertex. `min_hole_radius`, when not empty (one radius per
+/// point), rejects the gaps narrower than its mean over their rim before the holes are shared
+/// out: gaps of the sampling, which no Dijkstra search then visits.
 /// \throws std::invalid_argument if the cloud is not the complex's, or `persistence` names edges
 ///         the complex does not have or an essential edge whose ends the forest does not join,
-///         or shortcut_vertices is neither empty nor one pair of point ids per point.
+///         or shortcut_vertices is neither empty nor one pair of point ids per point, or
+///         min_hole_radius neither empty nor one radius per point.
 std::vector<Topological_boundary>
 extract_topological_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
                                const Persistence& persistence,
                                Execution execution = Execution::sequential,
-                               const std::vector<std::array<Point_id, 2>>& shortcut_vertices = {});
+                               const std::vector<std::array<Point_id, 2>>& shortcut_vertices = {},
+                               const std::vector<double>& min_hole_radius = {});
 
 } // namespace holes3d
 
