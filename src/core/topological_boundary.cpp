@@ -140,7 +140,6 @@ struct Cycle_analysis
 {
   Topological_boundary boundary;
   Plane_frame frame;
-  Region region;
   std::vector<Gap> gaps;
   double initial_length = 0;
 };
@@ -165,6 +164,28 @@ private:
 };
 #endif
 
+Polygon_2 project_polygon(const Point_coordinates& points, const std::vector<Point_id>& initial,
+                          const Plane_frame& frame)
+{
+  std::vector<Point_2> vertices;
+  for (Point_id p : initial)
+    vertices.push_back(frame.project(points[p]));
+  return Polygon_2(std::move(vertices));
+}
+
+/// The region: B_initial (local ids 0..m-1), then P_interior, the points reached from it over
+/// complex edges that stay inside the polygon: the surface patch the polygon bounds. Grown
+/// again for the minimal cycle instead of kept: on a random cloud hundreds of forest paths
+/// wind around a large hole, and their patches together outweigh the cloud.
+Region grow_region(const Point_coordinates& points, const Rips_complex_2& complex,
+                   const std::vector<Point_id>& initial, const Plane_frame& frame,
+                   const Polygon_2& polygon, Point_marks& local)
+{
+  return internal::grow_patch(
+      points, initial, frame, polygon, [&complex](Point_id p) { return complex.neighbors(p); },
+      local);
+}
+
 Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
                              const Rooted_forest& forest, Edge_id essential_edge,
                              Point_marks& local)
@@ -183,16 +204,8 @@ Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex
   result.plane_point = result.centre = frame.origin;
   result.plane_normal = frame.normal;
 
-  // The region: B_initial (local ids 0..m-1), then P_interior, the points reached from it over
-  // complex edges that stay inside the polygon: the surface patch the polygon bounds.
-  Region& region = analysis.region;
-  std::vector<Point_2> polygon_vertices;
-  for (Point_id p : initial)
-    polygon_vertices.push_back(frame.project(points[p]));
-  const Polygon_2 polygon(std::move(polygon_vertices));
-  region = internal::grow_patch(
-      points, initial, frame, polygon, [&complex](Point_id p) { return complex.neighbors(p); },
-      local);
+  const Polygon_2 polygon = project_polygon(points, initial, frame);
+  const Region region = grow_region(points, complex, initial, frame, polygon, local);
   result.interior.assign(region.ids.begin() + static_cast<std::ptrdiff_t>(m), region.ids.end());
   std::sort(result.interior.begin(), result.interior.end());
 
@@ -209,10 +222,10 @@ Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex
 }
 
 /// Removes the gaps narrower than the mean of `min_hole_radius` over their rim (all of them
-/// are kept when it is empty), and the region when no gap is left: a class around gaps of the
-/// sampling alone is no hole, and it must cost neither the matching (every polygon holds the
-/// sampling gaps around it, so each is found by many classes: 5000 classes and 350000 gaps on
-/// a 100k-point uniform plane) nor memory until the end.
+/// are kept when it is empty): a class around gaps of the sampling alone is no hole, and it
+/// must cost neither the matching (every polygon holds the sampling gaps around it, so each is
+/// found by many classes: 5000 classes and 350000 gaps on a 100k-point uniform plane) nor
+/// memory until the end.
 void drop_sampling_gaps(Cycle_analysis& analysis, const std::vector<double>& min_hole_radius)
 {
   if (min_hole_radius.empty())
@@ -225,8 +238,6 @@ void drop_sampling_gaps(Cycle_analysis& analysis, const std::vector<double>& min
   };
   analysis.gaps.erase(std::remove_if(analysis.gaps.begin(), analysis.gaps.end(), narrow),
                       analysis.gaps.end());
-  if (analysis.gaps.empty())
-    analysis.region = Region();
 }
 
 /// Shares the holes out among the essential edges: a maximum matching of essential edges to
@@ -502,7 +513,8 @@ void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& c
   result.is_hole = true;
   result.empty_radius = gap.radius;
   result.centre = analysis.frame.lift(gap.centre);
-  const Region& region = analysis.region;
+  const Region region = grow_region(points, complex, result.initial, analysis.frame,
+                                    project_polygon(points, result.initial, analysis.frame), local);
   for (std::uint32_t a = 0; a < region.ids.size(); ++a)
     local.set(region.ids[a], a);
   const Region_graph graph = make_region_graph(points, complex, region, gap.centre, local);
