@@ -1,4 +1,5 @@
 #include "budget.h"
+#include "short_number.h"
 
 #include "arguments.h"
 #include "interruption.h"
@@ -6,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <thread>
@@ -18,25 +18,19 @@ namespace holes3d::cli {
 
 namespace {
 
-std::string number(double value)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
-
 std::string count(double value)
 {
-  return value < 1e6 ? std::to_string(static_cast<long long>(std::llround(value))) : number(value);
+  return value < 1e6 ? std::to_string(static_cast<long long>(std::llround(value)))
+                     : short_number(value);
 }
 
 std::string bytes_text(double bytes)
 {
   if (bytes >= 1e9)
-    return number(bytes / 1e9) + " GB";
+    return short_number(bytes / 1e9) + " GB";
   if (bytes >= 1e6)
-    return number(bytes / 1e6) + " MB";
-  return number(bytes / 1e3) + " kB";
+    return short_number(bytes / 1e6) + " MB";
+  return short_number(bytes / 1e3) + " kB";
 }
 
 // Set once from the command line, before any budget is asked for.
@@ -46,7 +40,7 @@ double max_memory = 0;
 std::string radius_below(double radius)
 {
   const double unit = std::pow(10.0, std::floor(std::log10(radius)) - 1);
-  return number(std::floor(radius / unit) * unit);
+  return short_number(std::floor(radius / unit) * unit);
 }
 
 } // namespace
@@ -143,29 +137,29 @@ void check_budget(const Graph_sampler& sampler, double points, double radius, bo
   const std::string problem =
       bytes > budget.bytes
           ? "would need about " + bytes_text(bytes) + " for an estimated " +
-                number(estimate.graph_edges) + " edges, more than the memory budget of " +
+                short_number(estimate.graph_edges) + " edges, more than the memory budget of " +
                 bytes_text(budget.bytes) +
                 (budget.bytes_given ? " (--max-memory)"
                                     : " (half the physical memory; see --max-memory)")
           : "would put about " + count(rms_degree(estimate)) +
                 " points in each neighbourhood (estimated root mean square; the limit is " +
                 count(budget.degree) + "): not a local scale, and the triangle work (" +
-                number(estimate.wedges) + " candidates) grows with its square";
+                short_number(estimate.wedges) + " candidates) grows with its square";
   Size_estimate k_only; // no pair within the radius: the k nearest alone
   k_only.graph_edges = points * 1.5 * std::min(static_cast<double>(k), points - 1) / 2;
   if (!fits(k_only))
     throw Usage_error("--k " + std::to_string(k) + ": the k nearest neighbours alone " + problem +
                       "; use a smaller --k");
-  const std::string what = is_default
-                               ? "the default radius (2.5 x spacing, about " + number(radius) + ")"
-                               : "--radius " + number(radius);
+  const std::string what =
+      is_default ? "the default radius (2.5 x spacing, about " + short_number(radius) + ")"
+                 : "--radius " + short_number(radius);
   const double fitting = sampler.largest_radius(radius, fits);
   std::string advice = "; pass a smaller --radius";
   // A default radius over a memory budget the user set is no sign of outliers.
-  const std::string why = !is_default
-                              ? " (the default would be about " + number(default_radius()) + ")"
-                          : !budget.bytes_given ? " (far outliers inflate the average spacing)"
-                                                : "";
+  const std::string why =
+      !is_default           ? " (the default would be about " + short_number(default_radius()) + ")"
+      : !budget.bytes_given ? " (far outliers inflate the average spacing)"
+                            : "";
   if (fitting > 0)
     // Strictly inside the fitting bin: its end belongs to the next bin.
     advice = "; a --radius up to about " + radius_below(fitting * 0.999) + " fits" + why;

@@ -1,4 +1,5 @@
 #include "cloud_input.h"
+#include "short_number.h"
 
 #include "arguments.h"
 #include "budget.h"
@@ -10,19 +11,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 
 namespace holes3d::cli {
 
 namespace {
-
-std::string number(double value)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
 
 // Distances come from squared coordinate differences: beyond about 1e154 they overflow, below
 // about 1e-154 they vanish, and every radius, normal and loop built on them would be garbage.
@@ -43,11 +36,11 @@ void require_usable_cloud(const Point_coordinates& points, const std::string& pa
   }
   constexpr double largest = 1e150, smallest = 1e-150;
   if (!(extent <= largest))
-    throw Input_error(path, "the coordinates span " + number(extent) +
+    throw Input_error(path, "the coordinates span " + short_number(extent) +
                                 ", more than 1e150: squared distances would overflow; scale the "
                                 "cloud");
   if (extent > 0 && extent < smallest)
-    throw Input_error(path, "the coordinates span only " + number(extent) +
+    throw Input_error(path, "the coordinates span only " + short_number(extent) +
                                 ", less than 1e-150: squared distances would vanish; scale the "
                                 "cloud");
 }
@@ -88,11 +81,13 @@ void check_graph_size(const Point_coordinates& points, const std::string& path,
   // The scale's other end: a radius below the nearest-neighbour distances is a slip of units,
   // and the loops built on a complex without edges would be noise.
   const Size_estimate estimate = sampler.at(used);
-  const std::string what = options.epsilon > 0 ? "--radius " + number(used)
-                                               : "the default radius (about " + number(used) + ")";
+  const std::string what = options.epsilon > 0
+                               ? "--radius " + short_number(used)
+                               : "the default radius (about " + short_number(used) + ")";
   const auto default_advice = [&] {
     const double radius = options.epsilon > 0 ? default_radius() : 0;
-    return radius > 0 ? "; the default radius would be about " + number(radius) : std::string();
+    return radius > 0 ? "; the default radius would be about " + short_number(radius)
+                      : std::string();
   };
   if (estimate.rips_edges < 0.5 * n)
     throw Usage_error(what + ": most points have no other point within it (an estimated " +

@@ -1,6 +1,6 @@
 #include "detect_view.h"
+#include "short_number.h"
 
-#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -8,13 +8,6 @@
 namespace holes3d::cli {
 
 namespace {
-
-std::string number(double value)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
 
 std::string betti(const std::optional<std::size_t>& value)
 {
@@ -43,13 +36,14 @@ View_scene detect_view_scene(const Point_coordinates& points, const Run_record& 
       {"points", std::to_string(points.size())},
       {"boundary points", std::to_string(detection.per_point.boundary_points.size())},
       {"loops", std::to_string(detection.loops.size())},
-      {"spacing", number(diagnostics.scale.average_spacing)},
-      {"radius", number(diagnostics.scale.epsilon) +
-                     (record.default_radius
-                          ? " (" + number(options.neighborhood.epsilon_factor) + " x spacing)"
-                          : std::string(" (--radius)"))},
+      {"spacing", short_number(diagnostics.scale.average_spacing, 4)},
+      {"radius",
+       short_number(diagnostics.scale.epsilon, 4) +
+           (record.default_radius
+                ? " (" + short_number(options.neighborhood.epsilon_factor, 4) + " x spacing)"
+                : std::string(" (--radius)"))},
       {"k", std::to_string(diagnostics.scale.k)},
-      {"threshold", number(options.threshold)},
+      {"threshold", short_number(options.threshold, 4)},
       {"method", to_string(options.method)},
       {"boundary", to_string(options.boundary)},
       {"normals", detection.user_normals ? "from the file" : "estimated (PCA)"},
