@@ -27,7 +27,9 @@ const std::vector<Detection_method> methods = {
     Detection_method::combined, Detection_method::feature, Detection_method::topological};
 const std::vector<Surface_rule> surface_rules = {Surface_rule::not_physical,
                                                  Surface_rule::parallel_chain};
-const std::vector<Hole_plane> hole_planes = {Hole_plane::opening, Hole_plane::boundary};
+const std::vector<Hole_plane> hole_planes = {Hole_plane::sight, Hole_plane::opening,
+                                             Hole_plane::boundary};
+const std::vector<Patch_rule> patch_rules = {Patch_rule::facing, Patch_rule::projection};
 const std::vector<Boundary_kind> boundary_kinds = {Boundary_kind::tightest, Boundary_kind::minimal,
                                                    Boundary_kind::search,
                                                    Boundary_kind::constricted};
@@ -101,10 +103,19 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
       ->type_name("not_physical|parallel_chain");
   detect
       ->add_option("--hole-plane", arguments.hole_plane,
-                   "Whose least-squares plane is a hole's plane in the classification: opening "
-                   "(the tightest 1-cycle around the hole, when there is one) or boundary (the "
-                   "reported boundary's own, as in the thesis) (default: opening)")
-      ->type_name("opening|boundary");
+                   "The hole's plane in the classification: sight (the direction the "
+                   "boundary's normals are all orthogonal to, when the loop encloses area seen "
+                   "along it; else as opening), opening (the least-squares plane of the "
+                   "tightest 1-cycle around the hole, when there is one) or boundary (the "
+                   "reported boundary's own, as in the thesis) (default: sight)")
+      ->type_name("sight|opening|boundary");
+  detect
+      ->add_option("--patch-rule", arguments.patch_rule,
+                   "Which points cover a loop when telling an outer border from a hole: facing "
+                   "(those near the loop whose normal faces along the loop's normal) or "
+                   "projection (every point of the patch projecting inside it) (default: "
+                   "facing)")
+      ->type_name("facing|projection");
   detect
       ->add_option("--svg", arguments.svg,
                    "Also write a picture of the result: the cloud seen along its smallest "
@@ -139,6 +150,8 @@ void run_detect_command(const Detect_arguments& arguments)
         parse_enum("--surface-rule", arguments.surface_rule, surface_rules);
   if (!arguments.hole_plane.empty())
     options.hole_plane = parse_enum("--hole-plane", arguments.hole_plane, hole_planes);
+  if (!arguments.patch_rule.empty())
+    options.patch_rule = parse_enum("--patch-rule", arguments.patch_rule, patch_rules);
 
   const Thread_limit threads(cloud_options.threads);
   const Execution execution = cloud_options.execution();

@@ -20,6 +20,7 @@ struct Detect_arguments
   std::string boundary;
   std::string surface_rule;
   std::string hole_plane;
+  std::string patch_rule;
   /// Also an SVG picture of the result (empty: none).
   std::string svg;
   bool estimate_normals = false;

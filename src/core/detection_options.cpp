@@ -41,6 +41,19 @@ const char* to_string(Hole_plane plane)
     return "boundary";
   case Hole_plane::opening:
     return "opening";
+  case Hole_plane::sight:
+    return "sight";
+  }
+  return "?";
+}
+
+const char* to_string(Patch_rule rule)
+{
+  switch (rule) {
+  case Patch_rule::projection:
+    return "projection";
+  case Patch_rule::facing:
+    return "facing";
   }
   return "?";
 }

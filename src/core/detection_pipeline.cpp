@@ -93,8 +93,8 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
     diagnostics.betti_1 = topology.betti_1;
   }
 
-  internal::Loop_judge judge(points, neighborhood.graph, per_point.criteria, spacing, epsilon,
-                             diagnostics.sampling_irregularity, options);
+  internal::Loop_judge judge(points, neighborhood.graph, per_point.criteria, per_point.normals,
+                             spacing, epsilon, diagnostics.sampling_irregularity, options);
   if (options.method == Detection_method::topological) {
     if (!clock.start("metrics", 0.85))
       return cancelled(detection, clock);
@@ -115,8 +115,8 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
 
   if (!detection.loops.empty() && !clock.start("classification", 0.97))
     return cancelled(detection, clock);
-  internal::classify_loops(detection.loops, points, per_point.normals, per_point.candidates,
-                           options, judge.axis_margin());
+  internal::classify_loops(detection.loops, points, neighborhood.graph, per_point.normals,
+                           per_point.candidates, options, judge.axis_margin());
   internal::order_loops(detection.loops);
   per_point.loop_of_point = internal::loop_of_each_point(detection.loops, points.size());
   per_point.boundary_points =

@@ -92,6 +92,34 @@ Hole_classification classify_dot_array(const std::vector<double>& dots,
   return result;
 }
 
+Hole_classification classify_hole(const Normal_vectors& normals, const std::vector<Point_id>& loop,
+                                  const std::array<double, 3>& hole_normal,
+                                  const Hole_classification_options& options)
+{
+  if (loop.size() < 3)
+    throw std::invalid_argument("classify_hole: a loop needs 3 points, got " +
+                                std::to_string(loop.size()));
+  if (!(std::abs(internal::dot(hole_normal, hole_normal) - 1) < 1e-9))
+    throw std::invalid_argument("classify_hole: the hole normal is not of unit length");
+  std::vector<double> dots;
+  dots.reserve(loop.size());
+  for (Point_id p : loop) {
+    if (p >= normals.size())
+      throw std::invalid_argument("classify_hole: loop vertex " + std::to_string(p) +
+                                  " is not a point id (" + std::to_string(normals.size()) +
+                                  " points)");
+    const std::array<double, 3>& n = normals[p];
+    const double length = std::sqrt(internal::dot(n, n));
+    if (!(length > 0) || !std::isfinite(length))
+      throw std::invalid_argument("classify_hole: the normal of point " + std::to_string(p) +
+                                  " is zero or not finite");
+    dots.push_back(std::min(1.0, std::abs(internal::dot(n, hole_normal)) / length));
+  }
+  Hole_classification result = classify_dot_array(dots, options);
+  result.hole_normal = hole_normal;
+  return result;
+}
+
 Hole_classification classify_hole(const Point_coordinates& points, const Normal_vectors& normals,
                                   const std::vector<Point_id>& loop,
                                   const Hole_classification_options& options,
@@ -113,20 +141,7 @@ Hole_classification classify_hole(const Point_coordinates& points, const Normal_
         throw std::invalid_argument("classify_hole: loop vertex " + std::to_string(p) +
                                     " is not a point id (" + std::to_string(points.size()) +
                                     " points)");
-  const internal::Plane_frame frame = internal::fit_plane(points, plane_points);
-  std::vector<double> dots;
-  dots.reserve(loop.size());
-  for (Point_id p : loop) {
-    const std::array<double, 3>& n = normals[p];
-    const double length = std::sqrt(internal::dot(n, n));
-    if (!(length > 0) || !std::isfinite(length))
-      throw std::invalid_argument("classify_hole: the normal of point " + std::to_string(p) +
-                                  " is zero or not finite");
-    dots.push_back(std::min(1.0, std::abs(internal::dot(n, frame.normal)) / length));
-  }
-  Hole_classification result = classify_dot_array(dots, options);
-  result.hole_normal = frame.normal;
-  return result;
+  return classify_hole(normals, loop, internal::fit_plane(points, plane_points).normal, options);
 }
 
 } // namespace holes3d

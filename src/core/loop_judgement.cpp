@@ -29,11 +29,14 @@ std::vector<Point_id> rotate_to_shortest_closing_step(std::vector<Point_id> loop
 } // namespace
 
 Loop_judge::Loop_judge(const Point_coordinates& points, const Neighborhood_graph& graph,
-                       const std::vector<Boundary_criteria>& criteria, double spacing,
-                       double epsilon, double irregularity, const Detection_options& options)
+                       const std::vector<Boundary_criteria>& criteria,
+                       const Normal_vectors& normals, double spacing, double epsilon,
+                       double irregularity, const Detection_options& options)
     : points_(points), graph_(graph), criteria_(criteria), spacing_(spacing), epsilon_(epsilon),
       irregularity_(irregularity), options_(options), marks_(points.size())
 {
+  if (options.patch_rule == Patch_rule::facing)
+    patch_limits_.normals = &normals;
   probabilities_.reserve(criteria.size());
   for (const Boundary_criteria& c : criteria)
     probabilities_.push_back(c.probability);
@@ -42,8 +45,8 @@ Loop_judge::Loop_judge(const Point_coordinates& points, const Neighborhood_graph
 Loop_boundary Loop_judge::measure(const std::vector<Point_id>& loop)
 {
   std::vector<Point_id> rotated = rotate_to_shortest_closing_step(loop, points_);
-  Loop_metrics metrics =
-      measure_loop(points_, graph_, probabilities_, rotated, spacing_, 2 * epsilon_, marks_);
+  Loop_metrics metrics = measure_loop(points_, graph_, probabilities_, rotated, spacing_,
+                                      2 * epsilon_, marks_, patch_limits_);
   return Loop_boundary{std::move(rotated), metrics};
 }
 

@@ -17,10 +17,11 @@ enum class Loop_verdict { hole, outer, no_gap };
 class Loop_judge
 {
 public:
-  /// `spacing`: the cloud's average spacing (occupancy cells); `irregularity`: of the sampling.
+  /// `spacing`: the cloud's average spacing (occupancy cells); `irregularity`: of the sampling;
+  /// `normals`: one per point (the facing patch rule).
   Loop_judge(const Point_coordinates& points, const Neighborhood_graph& graph,
-             const std::vector<Boundary_criteria>& criteria, double spacing, double epsilon,
-             double irregularity, const Detection_options& options);
+             const std::vector<Boundary_criteria>& criteria, const Normal_vectors& normals,
+             double spacing, double epsilon, double irregularity, const Detection_options& options);
 
   /// The loop started after its shortest step (a reader that checks only the closing step
   /// sees the tightest one) and its metrics; a step longer than 2 epsilon opens it.
@@ -38,6 +39,7 @@ private:
   const Neighborhood_graph& graph_;
   const std::vector<Boundary_criteria>& criteria_;
   std::vector<double> probabilities_;
+  Patch_limits patch_limits_;
   double spacing_;
   double epsilon_;
   double irregularity_;

@@ -51,13 +51,17 @@ Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_gr
 Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_graph& graph,
                           const std::vector<double>& probabilities,
                           const std::vector<Point_id>& loop, double spacing,
-                          double closure_distance, internal::Point_marks& marks)
+                          double closure_distance, internal::Point_marks& marks,
+                          const Patch_limits& limits)
 {
   const std::size_t n = points.size();
   if (graph.number_of_points() != n || probabilities.size() != n)
     throw std::invalid_argument("measure_loop: " + std::to_string(n) + " points, a graph on " +
                                 std::to_string(graph.number_of_points()) + " and " +
                                 std::to_string(probabilities.size()) + " probabilities");
+  if (limits.normals && limits.normals->size() != n)
+    throw std::invalid_argument("measure_loop: " + std::to_string(limits.normals->size()) +
+                                " normals for " + std::to_string(n) + " points");
   check_positive(spacing, "spacing");
   check_positive(closure_distance, "closure_distance");
   for (Point_id p : loop)
@@ -131,15 +135,34 @@ Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_gr
   metrics.data_side_spread /= double(m);
 
   // The patch the loop bounds: reached from the loop through points projecting inside.
+  double radius = 0;
+  for (Point_id p : loop)
+    radius = std::max(radius, distance(points[p], frame.origin));
+  const double ball = limits.ball_factor * radius;
+  const auto in_ball = [&](Point_id q) {
+    return !limits.normals || distance(points[q], frame.origin) <= ball;
+  };
   internal::Projected_points patch = internal::grow_patch(
-      points, loop, frame, polygon, [&graph](Point_id p) { return graph.neighbors(p); }, marks);
-  const std::vector<Point_2> interior(patch.positions.begin() + static_cast<std::ptrdiff_t>(m),
-                                      patch.positions.end());
+      points, loop, frame, polygon, [&graph](Point_id p) { return graph.neighbors(p); }, marks,
+      in_ball);
+  std::vector<Point_2> covering(patch.positions.begin(),
+                                patch.positions.begin() + static_cast<std::ptrdiff_t>(m));
+  for (std::size_t i = m; i < patch.ids.size(); ++i) {
+    if (limits.normals) {
+      const internal::Vector_3& normal = (*limits.normals)[patch.ids[i]];
+      const double length = std::sqrt(dot(normal, normal));
+      if (!(std::abs(dot(normal, frame.normal)) >= limits.min_facing * length))
+        continue;
+    }
+    covering.push_back(patch.positions[i]);
+  }
+  const std::vector<Point_2> interior(covering.begin() + static_cast<std::ptrdiff_t>(m),
+                                      covering.end());
   metrics.interior_points = interior.size();
   metrics.interior_occupancy = internal::occupancy(polygon, interior, 2 * spacing);
   metrics.centre = frame.origin;
   if (metrics.interior_occupancy <= 0.5) {
-    const internal::Empty_circle circle = internal::largest_empty_circle(patch.positions, polygon);
+    const internal::Empty_circle circle = internal::largest_empty_circle(covering, polygon);
     metrics.empty_radius = circle.radius;
     if (circle.radius > 0)
       metrics.centre = frame.lift(circle.centre);

@@ -299,7 +299,7 @@ keys = ["cloud", "points", "threads", "normals", "default_radius", "options", "d
 problems += ["report.json: no " + k for k in keys if k not in report]
 # Every field the structs document (Detection_options, Detection_diagnostics, Loop_metrics).
 option_keys = ["neighborhood", "criteria", "threshold", "graph", "method", "boundary",
-               "reduction", "hole_classification", "hole_plane", "outer_occupancy",
+               "reduction", "hole_classification", "hole_plane", "patch_rule", "outer_occupancy",
                "min_hole_radius_factor", "rimless_min_radius_factor", "open_chain_factor"]
 diagnostic_keys = ["scale", "sampling_irregularity", "betti_0", "betti_1", "graph_edges",
                    "boundary_graph_edges", "searches", "candidates", "boundary_points",
@@ -368,7 +368,7 @@ expect_error "detect: bad --method" "--method: must be one of combined, feature,
   detect "$good" --method best
 expect_error "detect: bad --surface-rule" "--surface-rule: must be one of not_physical, parallel_chain; got 'flat'" \
   detect "$good" --surface-rule flat
-expect_error "detect: bad --hole-plane" "--hole-plane: must be one of opening, boundary; got 'tilted'" \
+expect_error "detect: bad --hole-plane" "--hole-plane: must be one of sight, opening, boundary; got 'tilted'" \
   detect "$good" --hole-plane tilted
 expect_error "detect: bad --boundary" "--boundary: must be one of tightest, minimal, search, constricted; got 'loose'" \
   detect "$good" --boundary loose

@@ -39,15 +39,33 @@ enum class Hole_plane {
   /// around the reported boundary's axis, else the boundary's own. Where a scan sees into a
   /// through-hole, the boundary follows the data down the wall on the far side and its own
   /// plane tilts towards the wall; the tightest loop around the hole runs round its mouth.
-  opening
+  opening,
+  /// The direction the hole is seen through when its boundary has one, else as `opening`: the
+  /// boundary's normals are all nearly orthogonal to one direction h (a scan's occlusion
+  /// contour, or a wall along the hole's axis) and the loop encloses area seen along h. An
+  /// oblique scan of a through-hole has its rim on the silhouettes, whose normals are
+  /// orthogonal to the sensor's rays, not to the loop's own plane.
+  sight
+};
+
+/// Which points cover a loop when the judgement tells an outer border from a hole.
+enum class Patch_rule {
+  /// Every point reached from the loop through points projecting inside it on its plane.
+  projection,
+  /// Those of them near the loop (Patch_limits) whose normal faces along the loop's normal: a
+  /// bent tube's far part or a bore's wall seen through the hole projects inside the opening,
+  /// but does not span it.
+  facing
 };
 
 /// The option's name, as the command line and report.json spell it ("combined", ...).
 const char* to_string(Detection_method method);
 /// The option's name ("tightest", "minimal", "search", "constricted").
 const char* to_string(Boundary_kind kind);
-/// The option's name ("boundary", "opening").
+/// The option's name ("boundary", "opening", "sight").
 const char* to_string(Hole_plane plane);
+/// The option's name ("projection", "facing").
+const char* to_string(Patch_rule rule);
 
 /// The options of the whole detection. Defaults differ from ALGORITHMS.md sections 0 and 4
 /// where the data say so (doc/design.md, figures in doc/benchmarks.md): k = 24 and Gaussian
@@ -71,7 +89,9 @@ struct Detection_options
   /// Surface or physical from the dot array of each hole's reported boundary (section 7).
   Hole_classification_options hole_classification;
   /// Whose plane is a hole's plane in the classification.
-  Hole_plane hole_plane = Hole_plane::opening;
+  Hole_plane hole_plane = Hole_plane::sight;
+  /// Which points of the patch a loop bounds count in its occupancy and empty circle.
+  Patch_rule patch_rule = Patch_rule::facing;
   /// A loop is an outer border when its interior occupancy exceeds this (or the data lie
   /// inside it).
   double outer_occupancy = 0.5;

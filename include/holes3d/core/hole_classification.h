@@ -59,7 +59,7 @@ struct Hole_classification
 {
   /// physical, surface, or unknown (outer is decided by the loop stage, not here).
   Loop_type type = Loop_type::unknown;
-  /// The unit normal of the least-squares plane of the loop's points.
+  /// The unit normal of the hole's plane the dots are taken against.
   std::array<double, 3> hole_normal{};
   /// |n_h . n_i| per loop point, in loop order.
   std::vector<double> dots;
@@ -95,6 +95,12 @@ Hole_classification classify_hole(const Point_coordinates& points, const Normal_
                                   const std::vector<Point_id>& loop,
                                   const Hole_classification_options& options = {},
                                   const std::vector<Point_id>* plane_loop = nullptr);
+
+/// The same against a given hole normal (unit length).
+/// \throws std::invalid_argument as above, or if hole_normal is not of unit length.
+Hole_classification classify_hole(const Normal_vectors& normals, const std::vector<Point_id>& loop,
+                                  const std::array<double, 3>& hole_normal,
+                                  const Hole_classification_options& options = {});
 
 } // namespace holes3d
 

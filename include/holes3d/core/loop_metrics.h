@@ -4,6 +4,7 @@
 #define HOLES3D_CORE_LOOP_METRICS_H
 
 #include <holes3d/core/neighborhood_graph.h>
+#include <holes3d/core/normals.h>
 #include <holes3d/core/types.h>
 #include <holes3d/internal/surface_patch.h>
 
@@ -22,7 +23,8 @@ struct Loop_metrics
   double mean_probability = 0;
   /// Points whose projection on the loop's plane lies inside the projected loop (even-odd
   /// rule), reached from the loop through neighbourhood edges between such points: the surface
-  /// patch the loop bounds, not other sheets that happen to project inside.
+  /// patch the loop bounds, not other sheets that happen to project inside (see Patch_limits:
+  /// only those that cover the polygon).
   std::size_t interior_points = 0;
   /// Fraction of the projected polygon's area covered by those points: cells of side
   /// 2 x spacing inside the polygon that hold one. Near 1 for a border around data, near 0 for
@@ -62,6 +64,20 @@ struct Loop_metrics
   std::array<double, 3> plane_normal{};
 };
 
+/// Which points of the patch a loop bounds cover its polygon (Detection_options::patch_rule).
+/// Without normals, every point reached through points projecting inside (the projection rule).
+/// With them, the patch grows only within `ball_factor` x the loop's radius (its vertices'
+/// farthest distance from their centroid) of the centroid, and only points whose unit normal n
+/// has |n . loop normal| >= `min_facing` cover the polygon (occupancy and empty circle): a surface
+/// spanning the loop faces along the loop's normal, while a tube or a bore wall leaving the loop
+/// runs along it and covers nothing, however it projects.
+struct Patch_limits
+{
+  const Normal_vectors* normals = nullptr;
+  double ball_factor = 1.5;
+  double min_facing = 0.5;
+};
+
 /// The metrics of `loop` (vertex ids in loop order, the first not repeated at the end).
 /// `probabilities` has one Pi per point; `spacing` sets the occupancy cells; a step longer than
 /// `closure_distance` opens the loop.
@@ -72,11 +88,14 @@ Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_gr
                           const std::vector<Point_id>& loop, double spacing,
                           double closure_distance);
 
-/// The same with `marks` (one per point, clear) reused across calls instead of allocated.
+/// The same with `marks` (one per point, clear) reused across calls instead of allocated, and
+/// the patch limited by `limits`.
+/// \throws std::invalid_argument also if limits.normals has not one normal per point.
 Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_graph& graph,
                           const std::vector<double>& probabilities,
                           const std::vector<Point_id>& loop, double spacing,
-                          double closure_distance, internal::Point_marks& marks);
+                          double closure_distance, internal::Point_marks& marks,
+                          const Patch_limits& limits = Patch_limits{});
 
 } // namespace holes3d
 

@@ -54,11 +54,12 @@ struct Projected_points
 /// `neighbors_of` edges while each new point projects into the closed polygon: the surface patch
 /// the loop bounds, not other sheets that project inside (the far side of a closed surface is
 /// reachable only through points outside). Each point is tested once; `marks` is left clear.
+/// Points for which `admits` is false are outside too.
 /// \pre `polygon` is the projection of `loop` on `frame`; `marks` is clear.
-template <class NeighborsOf>
+template <class NeighborsOf, class Admits>
 Projected_points grow_patch(const Point_coordinates& points, const std::vector<Point_id>& loop,
                             const Plane_frame& frame, const Polygon_2& polygon,
-                            NeighborsOf neighbors_of, Point_marks& marks)
+                            NeighborsOf neighbors_of, Point_marks& marks, Admits admits)
 {
   Projected_points patch;
   patch.ids = loop;
@@ -71,7 +72,7 @@ Projected_points grow_patch(const Point_coordinates& points, const std::vector<P
       if (marks[q] != Point_marks::unseen)
         continue;
       const Point_2 x = frame.project(points[q]);
-      if (!polygon.contains(x)) {
+      if (!admits(q) || !polygon.contains(x)) {
         marks.set(q, Point_marks::outside);
         continue;
       }
@@ -81,6 +82,16 @@ Projected_points grow_patch(const Point_coordinates& points, const std::vector<P
     }
   marks.clear();
   return patch;
+}
+
+/// grow_patch admitting every point.
+template <class NeighborsOf>
+Projected_points grow_patch(const Point_coordinates& points, const std::vector<Point_id>& loop,
+                            const Plane_frame& frame, const Polygon_2& polygon,
+                            NeighborsOf neighbors_of, Point_marks& marks)
+{
+  return grow_patch(points, loop, frame, polygon, neighbors_of, marks,
+                    [](Point_id) { return true; });
 }
 
 /// The fraction of the square cells of side `cell` centred inside the polygon (odd crossings)

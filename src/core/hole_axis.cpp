@@ -1,0 +1,96 @@
+#include "hole_axis.h"
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace holes3d::internal {
+
+namespace {
+
+// See hole_axis.
+constexpr double max_mean_square = 0.05;
+constexpr double min_area_cosine = 0.3;
+constexpr double surround_radii = 2;
+constexpr double min_concentration = 0.7;
+
+Eigen::Vector3d eigen(const std::array<double, 3>& v)
+{
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+Eigen::Matrix3d unit_scatter(const Normal_vectors& normals, const std::vector<Point_id>& ids)
+{
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (Point_id p : ids) {
+    const Eigen::Vector3d n = eigen(normals[p]);
+    scatter += n * n.transpose() / n.squaredNorm();
+  }
+  return scatter;
+}
+
+Vector_3 to_vector(const Eigen::Vector3d& v)
+{
+  const Eigen::Vector3d u = v.normalized();
+  return {u(0), u(1), u(2)};
+}
+
+/// The points within `radius` of `centre` reached from `loop` through such points.
+std::vector<Point_id> surface_around(const Point_coordinates& points,
+                                     const Neighborhood_graph& graph,
+                                     const std::vector<Point_id>& loop,
+                                     const Eigen::Vector3d& centre, double radius)
+{
+  std::vector<char> seen(points.size(), 0);
+  std::vector<Point_id> around;
+  for (Point_id p : loop)
+    if (!seen[p]) {
+      seen[p] = 1;
+      around.push_back(p);
+    }
+  for (std::size_t head = 0; head < around.size(); ++head)
+    for (Point_id q : graph.neighbors(around[head])) {
+      if (seen[q])
+        continue;
+      seen[q] = 1;
+      if ((eigen(points[q]) - centre).norm() <= radius)
+        around.push_back(q);
+    }
+  return around;
+}
+
+} // namespace
+
+std::optional<Vector_3> hole_axis(const Point_coordinates& points, const Neighborhood_graph& graph,
+                                  const Normal_vectors& normals, const std::vector<Point_id>& loop)
+{
+  const double m = double(loop.size());
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (Point_id p : loop)
+    centroid += eigen(points[p]) / m;
+  Eigen::Vector3d area = Eigen::Vector3d::Zero();
+  double radius = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Eigen::Vector3d a = eigen(points[loop[i]]) - centroid;
+    const Eigen::Vector3d b = eigen(points[loop[(i + 1) % loop.size()]]) - centroid;
+    area += a.cross(b) / 2;
+    radius = std::max(radius, a.norm());
+  }
+
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> rim(unit_scatter(normals, loop));
+  const Eigen::Vector3d sight = rim.eigenvectors().col(0);
+  if (rim.eigenvalues()(0) <= max_mean_square * m &&
+      std::abs(area.dot(sight)) >= min_area_cosine * area.norm())
+    return to_vector(sight);
+
+  const std::vector<Point_id> around =
+      surface_around(points, graph, loop, centroid, surround_radii * radius);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> surface(unit_scatter(normals, around));
+  if (surface.eigenvalues()(2) >= min_concentration * double(around.size()))
+    return to_vector(surface.eigenvectors().col(2));
+  return std::nullopt;
+}
+
+} // namespace holes3d::internal

@@ -1,0 +1,32 @@
+// The direction a hole is seen through (Hole_plane::sight), from its rim's normals and the
+// surface around it rather than from how its loop lies in space.
+#ifndef HOLES3D_SRC_CORE_HOLE_AXIS_H
+#define HOLES3D_SRC_CORE_HOLE_AXIS_H
+
+#include <holes3d/core/neighborhood_graph.h>
+#include <holes3d/core/normals.h>
+#include <holes3d/internal/vector_3.h>
+
+#include <optional>
+#include <vector>
+
+namespace holes3d::internal {
+
+/// The unit axis of the hole `loop` (point ids in loop order, at least 3) goes round, or null
+/// when neither rule below finds one:
+/// 1. the direction h the loop's normals are all nearly orthogonal to (the least eigenvector
+///    of their scatter, mean (n . h)^2 at most 0.05), when the loop encloses area seen along
+///    h (|A . h| >= 0.3 |A|, A its vector area): an oblique scan's hole has its rim on the
+///    silhouettes, whose normals are orthogonal to the sensor's rays; a tube's end and a
+///    fully sampled bore have their rims on a wall along the axis. A flat hole's rim normals
+///    are orthogonal to every direction in its plane, along which it encloses nothing.
+/// 2. else the normal of the surface around the loop (the points within 2 loop radii of its
+///    centroid, reached through `graph`), when their normals concentrate on one direction
+///    (its eigenvalue holds 70 % of their scatter): a bore seen at an angle has its rim round
+///    the top on the near side and down the far wall, whose own plane tilts towards the wall.
+std::optional<Vector_3> hole_axis(const Point_coordinates& points, const Neighborhood_graph& graph,
+                                  const Normal_vectors& normals, const std::vector<Point_id>& loop);
+
+} // namespace holes3d::internal
+
+#endif // HOLES3D_SRC_CORE_HOLE_AXIS_H

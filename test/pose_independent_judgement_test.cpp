@@ -1,0 +1,125 @@
+// The outer/hole judgement and the hole's axis do not depend on how the surface lies in space
+// (issue 12 item 3): small generated scenes, estimated normals, default options, each beside the
+// rule it replaced.
+#include <holes3d/core/detection.h>
+#include <holes3d/tools/synthetic_scenes.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <set>
+#include <vector>
+
+using namespace holes3d;
+using namespace holes3d::tools;
+
+namespace {
+
+Scene scene_of(Scene_kind kind, std::size_t points, Scene_options options)
+{
+  options.points = points;
+  return generate_scene(kind, options);
+}
+
+/// The loop sharing the most vertices with the rim of the scene's first hole of `type`.
+const Detected_loop& loop_on_rim(const Detection& detection, const Scene& scene, Loop_type type)
+{
+  const auto hole = std::find_if(scene.holes.begin(), scene.holes.end(),
+                                 [type](const Scene_hole& h) { return h.type == type; });
+  REQUIRE(hole != scene.holes.end());
+  const std::set<Point_id> rim(hole->rim.begin(), hole->rim.end());
+  const auto shared = [&rim](const Detected_loop& loop) {
+    const std::vector<Point_id>& vertices = loop.boundary().vertices;
+    return std::count_if(vertices.begin(), vertices.end(),
+                         [&rim](Point_id p) { return rim.count(p) > 0; });
+  };
+  REQUIRE_FALSE(detection.loops.empty());
+  const auto best = std::max_element(
+      detection.loops.begin(), detection.loops.end(),
+      [&](const Detected_loop& a, const Detected_loop& b) { return shared(a) < shared(b); });
+  REQUIRE(2 * shared(*best) >= static_cast<std::ptrdiff_t>(best->boundary().vertices.size()));
+  return *best;
+}
+
+std::size_t count_type(const Detection& detection, Loop_type type)
+{
+  return static_cast<std::size_t>(
+      std::count_if(detection.loops.begin(), detection.loops.end(),
+                    [type](const Detected_loop& loop) { return loop.type == type; }));
+}
+
+} // namespace
+
+TEST_CASE("pose-independent judgement: a one-layer tube bent by 120 degrees has two physical "
+          "end openings",
+          "[judgement]")
+{
+  // Near each end the wall runs along the loop's axis; farther on, the bend brings it inside
+  // the opening's projection, where the projection rule saw data filling the loop.
+  Scene_options options;
+  options.bend = 120;
+  const Scene scene = scene_of(Scene_kind::bent_pipe, 3000, options);
+  const Detection detection = detect_holes_in_coordinates(scene.points);
+  CHECK(detection.loops.size() == 2);
+  CHECK(count_type(detection, Loop_type::physical) == 2);
+
+  Detection_options projection;
+  projection.patch_rule = Patch_rule::projection;
+  CHECK(count_type(detect_holes_in_coordinates(scene.points, projection), Loop_type::outer) > 0);
+}
+
+TEST_CASE("pose-independent judgement: a bore through a thick plate scanned at 20 degrees is a "
+          "physical hole",
+          "[judgement]")
+{
+  // The far half of the bore's wall is seen through the hole and fills the loop's projection,
+  // but it runs along the loop's axis and covers nothing.
+  Scene_options options;
+  options.thickness = 0.45;
+  options.view_angle = 20;
+  const Scene scene = scene_of(Scene_kind::plate_drilled_scan, 6000, options);
+  const Detection detection = detect_holes_in_coordinates(scene.points);
+  CHECK(loop_on_rim(detection, scene, Loop_type::physical).type == Loop_type::physical);
+  CHECK(loop_on_rim(detection, scene, Loop_type::surface).type == Loop_type::surface);
+  CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
+
+  Detection_options projection;
+  projection.patch_rule = Patch_rule::projection;
+  const Detection before = detect_holes_in_coordinates(scene.points, projection);
+  CHECK(loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::outer);
+}
+
+TEST_CASE("pose-independent judgement: a drilled plate scanned at 35 degrees has a physical "
+          "bore against the plate's normal",
+          "[judgement]")
+{
+  // The bore's loop runs round the top on the near side and down the far wall: its own plane
+  // tilts towards the wall, the plate around it does not.
+  const Scene scene = scene_of(Scene_kind::plate_drilled_scan, 6000, {});
+  const Detection detection = detect_holes_in_coordinates(scene.points);
+  const Detected_loop& bore = loop_on_rim(detection, scene, Loop_type::physical);
+  CHECK(bore.type == Loop_type::physical);
+  CHECK(std::abs(bore.classification.hole_normal[2]) > 0.95);
+  CHECK(loop_on_rim(detection, scene, Loop_type::surface).type == Loop_type::surface);
+}
+
+TEST_CASE("pose-independent judgement: a torus scanned 45 degrees off its axis has a physical "
+          "hole",
+          "[judgement]")
+{
+  // The hole's rim lies on the silhouettes, whose normals are orthogonal to the view, not to
+  // the loop's own plane.
+  Scene_options options;
+  options.view_angle = 45;
+  const Scene scene = scene_of(Scene_kind::torus_scan, 6000, options);
+  const Detection detection = detect_holes_in_coordinates(scene.points);
+  CHECK(loop_on_rim(detection, scene, Loop_type::physical).type == Loop_type::physical);
+  CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
+
+  Detection_options opening;
+  opening.hole_plane = Hole_plane::opening;
+  const Detection before = detect_holes_in_coordinates(scene.points, opening);
+  CHECK(loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::surface);
+}
