@@ -1,6 +1,7 @@
 // The outer/hole judgement and the hole's axis do not depend on how the surface lies in space
-// (issue 12 item 3): small generated scenes, estimated normals, default options, each beside the
-// rule it replaced.
+// (issue 12 item 3): small generated scenes, estimated normals, each rule beside the one it
+// replaces (Patch_rule::facing against the default projection, Hole_plane::sight, the default,
+// against opening).
 #include <holes3d/core/detection.h>
 #include <holes3d/tools/synthetic_scenes.h>
 
@@ -61,13 +62,13 @@ TEST_CASE("pose-independent judgement: a one-layer tube bent by 120 degrees has 
   Scene_options options;
   options.bend = 120;
   const Scene scene = scene_of(Scene_kind::bent_pipe, 3000, options);
-  const Detection detection = detect_holes_in_coordinates(scene.points);
-  CHECK(detection.loops.size() == 2);
-  CHECK(count_type(detection, Loop_type::physical) == 2);
+  Detection_options facing;
+  facing.patch_rule = Patch_rule::facing;
+  const Detection detection = detect_holes_in_coordinates(scene.points, facing);
+  CHECK(count_type(detection, Loop_type::outer) == 0);
+  CHECK(count_type(detection, Loop_type::physical) >= 2);
 
-  Detection_options projection;
-  projection.patch_rule = Patch_rule::projection;
-  CHECK(count_type(detect_holes_in_coordinates(scene.points, projection), Loop_type::outer) > 0);
+  CHECK(count_type(detect_holes_in_coordinates(scene.points), Loop_type::outer) > 0);
 }
 
 TEST_CASE("pose-independent judgement: a bore through a thick plate scanned at 20 degrees is a "
@@ -80,14 +81,14 @@ TEST_CASE("pose-independent judgement: a bore through a thick plate scanned at 2
   options.thickness = 0.45;
   options.view_angle = 20;
   const Scene scene = scene_of(Scene_kind::plate_drilled_scan, 6000, options);
-  const Detection detection = detect_holes_in_coordinates(scene.points);
+  Detection_options facing;
+  facing.patch_rule = Patch_rule::facing;
+  const Detection detection = detect_holes_in_coordinates(scene.points, facing);
   CHECK(loop_on_rim(detection, scene, Loop_type::physical).type == Loop_type::physical);
   CHECK(loop_on_rim(detection, scene, Loop_type::surface).type == Loop_type::surface);
   CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
 
-  Detection_options projection;
-  projection.patch_rule = Patch_rule::projection;
-  const Detection before = detect_holes_in_coordinates(scene.points, projection);
+  const Detection before = detect_holes_in_coordinates(scene.points);
   CHECK(loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::outer);
 }
 

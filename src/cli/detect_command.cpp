@@ -29,7 +29,7 @@ const std::vector<Surface_rule> surface_rules = {Surface_rule::not_physical,
                                                  Surface_rule::parallel_chain};
 const std::vector<Hole_plane> hole_planes = {Hole_plane::sight, Hole_plane::opening,
                                              Hole_plane::boundary};
-const std::vector<Patch_rule> patch_rules = {Patch_rule::facing, Patch_rule::projection};
+const std::vector<Patch_rule> patch_rules = {Patch_rule::projection, Patch_rule::facing};
 const std::vector<Boundary_kind> boundary_kinds = {Boundary_kind::tightest, Boundary_kind::minimal,
                                                    Boundary_kind::search,
                                                    Boundary_kind::constricted};
@@ -114,8 +114,8 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
                    "Which points cover a loop when telling an outer border from a hole: facing "
                    "(those near the loop whose normal faces along the loop's normal) or "
                    "projection (every point of the patch projecting inside it) (default: "
-                   "facing)")
-      ->type_name("facing|projection");
+                   "projection)")
+      ->type_name("projection|facing");
   detect
       ->add_option("--svg", arguments.svg,
                    "Also write a picture of the result: the cloud seen along its smallest "

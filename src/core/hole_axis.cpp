@@ -11,10 +11,10 @@ namespace holes3d::internal {
 namespace {
 
 // See hole_axis.
-constexpr double max_mean_square = 0.05;
 constexpr double min_area_cosine = 0.3;
+constexpr double min_turn = 0.25;
 constexpr double surround_radii = 2;
-constexpr double min_concentration = 0.7;
+constexpr double min_concentration = 0.6;
 
 Eigen::Vector3d eigen(const std::array<double, 3>& v)
 {
@@ -41,31 +41,34 @@ Vector_3 to_vector(const Eigen::Vector3d& v)
 std::vector<Point_id> surface_around(const Point_coordinates& points,
                                      const Neighborhood_graph& graph,
                                      const std::vector<Point_id>& loop,
-                                     const Eigen::Vector3d& centre, double radius)
+                                     const Eigen::Vector3d& centre, double radius,
+                                     Point_marks& marks)
 {
-  std::vector<char> seen(points.size(), 0);
   std::vector<Point_id> around;
   for (Point_id p : loop)
-    if (!seen[p]) {
-      seen[p] = 1;
+    if (marks[p] == Point_marks::unseen) {
+      marks.set(p, 0);
       around.push_back(p);
     }
   for (std::size_t head = 0; head < around.size(); ++head)
     for (Point_id q : graph.neighbors(around[head])) {
-      if (seen[q])
+      if (marks[q] != Point_marks::unseen)
         continue;
-      seen[q] = 1;
+      marks.set(q, 0);
       if ((eigen(points[q]) - centre).norm() <= radius)
         around.push_back(q);
     }
+  marks.clear();
   return around;
 }
 
 } // namespace
 
 std::optional<Vector_3> hole_axis(const Point_coordinates& points, const Neighborhood_graph& graph,
-                                  const Normal_vectors& normals, const std::vector<Point_id>& loop)
+                                  const Normal_vectors& normals, const std::vector<Point_id>& loop,
+                                  double orthogonal_angle, Point_marks& marks)
 {
+  const double max_mean_square = std::pow(std::sin(orthogonal_angle * std::acos(-1.0) / 180), 2);
   const double m = double(loop.size());
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (Point_id p : loop)
@@ -81,12 +84,12 @@ std::optional<Vector_3> hole_axis(const Point_coordinates& points, const Neighbo
 
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> rim(unit_scatter(normals, loop));
   const Eigen::Vector3d sight = rim.eigenvectors().col(0);
-  if (rim.eigenvalues()(0) <= max_mean_square * m &&
+  if (rim.eigenvalues()(0) <= max_mean_square * m && rim.eigenvalues()(1) >= min_turn * m &&
       std::abs(area.dot(sight)) >= min_area_cosine * area.norm())
     return to_vector(sight);
 
   const std::vector<Point_id> around =
-      surface_around(points, graph, loop, centroid, surround_radii * radius);
+      surface_around(points, graph, loop, centroid, surround_radii * radius, marks);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> surface(unit_scatter(normals, around));
   if (surface.eigenvalues()(2) >= min_concentration * double(around.size()))
     return to_vector(surface.eigenvectors().col(2));

@@ -76,12 +76,15 @@ void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& 
                     const Boundary_candidates& candidates, const Detection_options& options,
                     double axis_margin)
 {
+  Point_marks marks(points.size());
   for (Detected_loop& loop : loops) {
     loop.chosen = choose(loop, options.boundary, candidates);
     const std::vector<Point_id>& boundary = loop.boundary().vertices;
-    const std::optional<Vector_3> sight = options.hole_plane == Hole_plane::sight
-                                              ? hole_axis(points, graph, normals, boundary)
-                                              : std::nullopt;
+    const std::optional<Vector_3> sight =
+        options.hole_plane == Hole_plane::sight
+            ? hole_axis(points, graph, normals, boundary, options.hole_classification.angle_degrees,
+                        marks)
+            : std::nullopt;
     loop.classification =
         sight ? classify_hole(normals, boundary, *sight, options.hole_classification)
               : classify_hole(points, normals, boundary, options.hole_classification,

@@ -1,5 +1,7 @@
 #include "loop_judgement.h"
 
+#include "hole_axis.h"
+
 #include <holes3d/internal/vector_3.h>
 
 #include <algorithm>
@@ -32,8 +34,8 @@ Loop_judge::Loop_judge(const Point_coordinates& points, const Neighborhood_graph
                        const std::vector<Boundary_criteria>& criteria,
                        const Normal_vectors& normals, double spacing, double epsilon,
                        double irregularity, const Detection_options& options)
-    : points_(points), graph_(graph), criteria_(criteria), spacing_(spacing), epsilon_(epsilon),
-      irregularity_(irregularity), options_(options), marks_(points.size())
+    : points_(points), graph_(graph), criteria_(criteria), normals_(normals), spacing_(spacing),
+      epsilon_(epsilon), irregularity_(irregularity), options_(options), marks_(points.size())
 {
   if (options.patch_rule == Patch_rule::facing)
     patch_limits_.normals = &normals;
@@ -45,6 +47,9 @@ Loop_judge::Loop_judge(const Point_coordinates& points, const Neighborhood_graph
 Loop_boundary Loop_judge::measure(const std::vector<Point_id>& loop)
 {
   std::vector<Point_id> rotated = rotate_to_shortest_closing_step(loop, points_);
+  if (patch_limits_.normals && rotated.size() >= 3)
+    patch_limits_.facing_axis = hole_axis(points_, graph_, normals_, rotated,
+                                          options_.hole_classification.angle_degrees, marks_);
   Loop_metrics metrics = measure_loop(points_, graph_, probabilities_, rotated, spacing_,
                                       2 * epsilon_, marks_, patch_limits_);
   return Loop_boundary{std::move(rotated), metrics};

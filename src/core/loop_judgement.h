@@ -38,6 +38,7 @@ private:
   const Point_coordinates& points_;
   const Neighborhood_graph& graph_;
   const std::vector<Boundary_criteria>& criteria_;
+  const Normal_vectors& normals_;
   std::vector<double> probabilities_;
   Patch_limits patch_limits_;
   double spacing_;

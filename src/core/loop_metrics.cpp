@@ -147,11 +147,12 @@ Loop_metrics measure_loop(const Point_coordinates& points, const Neighborhood_gr
       in_ball);
   std::vector<Point_2> covering(patch.positions.begin(),
                                 patch.positions.begin() + static_cast<std::ptrdiff_t>(m));
+  const internal::Vector_3& facing = limits.facing_axis ? *limits.facing_axis : frame.normal;
   for (std::size_t i = m; i < patch.ids.size(); ++i) {
     if (limits.normals) {
       const internal::Vector_3& normal = (*limits.normals)[patch.ids[i]];
       const double length = std::sqrt(dot(normal, normal));
-      if (!(std::abs(dot(normal, frame.normal)) >= limits.min_facing * length))
+      if (!(std::abs(dot(normal, facing)) >= limits.min_facing * length))
         continue;
     }
     covering.push_back(patch.positions[i]);

@@ -91,7 +91,9 @@ struct Detection_options
   /// Whose plane is a hole's plane in the classification.
   Hole_plane hole_plane = Hole_plane::sight;
   /// Which points of the patch a loop bounds count in its occupancy and empty circle.
-  Patch_rule patch_rule = Patch_rule::facing;
+  /// `projection` by default: `facing` fixes bent tubes and thick plates seen at an angle but
+  /// judges a cup's rim (d10) a hole, its bottom lying beyond the ball.
+  Patch_rule patch_rule = Patch_rule::projection;
   /// A loop is an outer border when its interior occupancy exceeds this (or the data lie
   /// inside it).
   double outer_occupancy = 0.5;

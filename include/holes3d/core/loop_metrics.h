@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace holes3d {
@@ -74,6 +75,9 @@ struct Loop_metrics
 struct Patch_limits
 {
   const Normal_vectors* normals = nullptr;
+  /// The direction covering points face along instead of the loop's normal (unit length): the
+  /// hole's axis when it has one (a loop's own plane tilts towards a wall it runs down).
+  std::optional<std::array<double, 3>> facing_axis;
   double ball_factor = 1.5;
   double min_facing = 0.5;
 };
