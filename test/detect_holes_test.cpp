@@ -421,7 +421,8 @@ TEST_CASE("detect_holes: loops in the user's kernel", "[detect_holes][kernel]")
     const Epick::Vector_3 normal = loop_normal<Epick>(loop);
     CHECK(std::abs(normal.z()) > 0.99);
     const Epick::Plane_3 plane = loop_plane<Epick>(loop);
-    CHECK(plane.has_on(centre));
+    // Through the centre, to rounding (the axis is an eigenvector, not an exact axis).
+    CHECK(CGAL::squared_distance(plane, centre) < 1e-20 * spacing * spacing);
     const Cartesian::Point_3 same = loop_centre<Cartesian>(loop);
     CHECK(same.x() == centre.x());
   }
