@@ -45,6 +45,34 @@ void record_scale(Detection& detection, const Neighborhood& neighborhood,
   detection.diagnostics.sampling_irregularity = sampling_irregularity(points, neighborhood.graph);
 }
 
+/// A detection of `points` with its options, once they and the normals are known to be usable.
+Detection checked_start(const Point_coordinates& points, const Detection_options& options,
+                        const Normal_vectors* normals)
+{
+  check_detection_options(options, "detect_holes");
+  if (normals && normals->size() != points.size())
+    throw std::invalid_argument("detect_holes: " + std::to_string(normals->size()) +
+                                " normals for " + std::to_string(points.size()) + " points");
+  Detection detection;
+  detection.options = options;
+  detection.user_normals = normals != nullptr;
+  return detection;
+}
+
+/// The sampling's spacing; where every point coincides with its neighbours, ε's share of it.
+double sampling_spacing(const Neighborhood_scale& scale, const Detection_options& options)
+{
+  return scale.average_spacing > 0 ? scale.average_spacing
+                                   : scale.epsilon / options.neighborhood.epsilon_factor;
+}
+
+/// The loop judgement's floor for a hole's empty radius (judge()) with a margin, per unit of
+/// r_p: the topology drops the classes around narrower gaps, gaps of the sampling.
+double sampling_gap_factor(const Detection_options& options, double irregularity)
+{
+  return 0.9 * options.min_hole_radius_factor * irregularity;
+}
+
 } // namespace
 
 Detection detect_holes_in_coordinates(const Point_coordinates& points,
@@ -52,14 +80,8 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
                                       const Normal_vectors* normals, Execution execution,
                                       const Progress_callback& progress)
 {
-  check_detection_options(options, "detect_holes");
-  if (normals && normals->size() != points.size())
-    throw std::invalid_argument("detect_holes: " + std::to_string(normals->size()) +
-                                " normals for " + std::to_string(points.size()) + " points");
   // Each stage: announced (and maybe cancelled), run, its results stored.
-  Detection detection;
-  detection.options = options;
-  detection.user_normals = normals != nullptr;
+  Detection detection = checked_start(points, options, normals);
   Detection_diagnostics& diagnostics = detection.diagnostics;
   Point_results& per_point = detection.per_point;
   Stage_clock clock(diagnostics.seconds, progress);
@@ -69,9 +91,7 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
   const Neighborhood neighborhood = build_neighborhood(points, options.neighborhood, execution);
   record_scale(detection, neighborhood, points);
   const double epsilon = neighborhood.scale.epsilon;
-  const double spacing = neighborhood.scale.average_spacing > 0
-                             ? neighborhood.scale.average_spacing
-                             : epsilon / options.neighborhood.epsilon_factor;
+  const double spacing = sampling_spacing(neighborhood.scale, options);
 
   if (!clock.start("normals", 0.21))
     return cancelled(detection, clock);
@@ -85,13 +105,10 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
 
   internal::Topological_holes topology;
   if (options.method != Detection_method::feature) {
-    // The loop judgement's floor for a hole's empty radius (judge()), with a margin: the
-    // classes around narrower gaps would all be judged gaps of the sampling.
-    const double sampling_gap_factor =
-        0.9 * options.min_hole_radius_factor * diagnostics.sampling_irregularity;
-    topology = internal::find_topological_holes(points, neighborhood, per_point.criteria,
-                                                sampling_gap_factor, options.reduction, execution,
-                                                clock, 0.30, 0.55);
+    topology = internal::find_topological_holes(
+        points, neighborhood, per_point.criteria,
+        sampling_gap_factor(options, diagnostics.sampling_irregularity), options.reduction,
+        execution, clock, 0.30, 0.55);
     if (!topology.completed)
       return cancelled(detection, clock);
     diagnostics.betti_0 = topology.betti_0;
