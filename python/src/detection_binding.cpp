@@ -27,7 +27,8 @@ const std::vector<Boundary_kind> boundary_kinds = {Boundary_kind::tightest, Boun
                                                    Boundary_kind::constricted};
 const std::vector<Surface_rule> surface_rules = {Surface_rule::not_physical,
                                                  Surface_rule::parallel_chain};
-const std::vector<Hole_plane> hole_planes = {Hole_plane::opening, Hole_plane::boundary};
+const std::vector<Hole_plane> hole_planes = {Hole_plane::sight, Hole_plane::opening,
+                                             Hole_plane::boundary};
 
 } // namespace
 
@@ -59,10 +60,14 @@ py::dict options_dict(const Detection_options& options)
                py::arg("angle_degrees") = classification.angle_degrees,
                py::arg("chain_fraction") = classification.chain_fraction);
   dict["hole_plane"] = to_string(options.hole_plane);
+  dict["patch_rule"] = to_string(options.patch_rule);
   dict["outer_occupancy"] = options.outer_occupancy;
   dict["min_hole_radius_factor"] = options.min_hole_radius_factor;
   dict["rimless_min_radius_factor"] = options.rimless_min_radius_factor;
+  dict["chain_rule"] = to_string(options.chain_rule);
+  dict["chain_cover_factor"] = options.chain_cover_factor;
   dict["open_chain_factor"] = options.open_chain_factor;
+  dict["notch_fraction"] = options.notch_fraction;
   return dict;
 }
 
@@ -188,8 +193,10 @@ Parameters
                 closed one on the rim), "minimal", "search" or "constricted".
   surface_rule  "not_physical" (every hole without an orthogonal chain of 25 % is a surface
                 hole) or "parallel_chain" (the thesis: a parallel chain of 25 %, else unknown).
-  hole_plane    the plane of a hole's dot array: "opening" (its tightest 1-cycle) or
-                "boundary" (the reported boundary's own).
+  hole_plane    the plane of a hole's dot array: "sight" (the direction the rim's normals
+                are all orthogonal to, when the loop encloses area seen along it; else as
+                "opening"), "opening" (its tightest 1-cycle) or "boundary" (the reported
+                boundary's own).
   threads       None: all cores; 1: sequential; N: at most N worker threads while the call
                 runs (TBB's process-wide limit). Results do not depend on it.
   progress      None, or progress(stage, fraction) called as each stage starts (fraction of
@@ -502,7 +509,7 @@ void bind_detection(py::module_& m)
         py::kw_only(), py::arg("radius") = py::none(), py::arg("k") = py::none(),
         py::arg("threshold") = py::none(), py::arg("method") = "combined",
         py::arg("boundary") = "tightest", py::arg("surface_rule") = "not_physical",
-        py::arg("hole_plane") = "opening", py::arg("threads") = py::none(),
+        py::arg("hole_plane") = "sight", py::arg("threads") = py::none(),
         py::arg("progress") = py::none());
 }
 

@@ -107,10 +107,26 @@ void guard_memory(const Budget& budget)
   });
 }
 
+namespace {
+
+/// Fault injection for the tests: HOLES3D_TEST_ESTIMATE_SCALE in (0, 1] shrinks the estimate, so
+/// that a run outgrows it as a cloud the estimate misjudges would, and the guard must stop it.
+double estimate_scale()
+{
+  static const double scale = [] {
+    const char* text = std::getenv("HOLES3D_TEST_ESTIMATE_SCALE");
+    const double value = text ? std::strtod(text, nullptr) : 1.0;
+    return value > 0 && value <= 1 ? value : 1.0;
+  }();
+  return scale;
+}
+
+} // namespace
+
 double estimated_bytes(double points, const Size_estimate& estimate)
 {
   // Measured peaks (plane, 0.8-5.5 M edges): ~120 bytes per edge, graph and complex together.
-  return 200 * points + 48 * estimate.graph_edges + 80 * estimate.rips_edges;
+  return estimate_scale() * (200 * points + 48 * estimate.graph_edges + 80 * estimate.rips_edges);
 }
 
 void check_budget(const Graph_sampler& sampler, double points, double radius, bool is_default,

@@ -678,16 +678,17 @@ fi
 expect_error "--max-memory: detect refuses k 24" "--k 24: the k nearest neighbours alone would need about [0-9.]+ MB .*; use a smaller --k" \
   detect "$in/medium.ply" --max-memory "$(more_than_taken 5)" --out "$in/d_memory2"
 expect_error "--max-memory: cycles" "memory budget (of|is) [0-9.]+ [kM]B \(--max-memory\)" cycles "$good" --max-memory 1000kB --out "$in/d_memory.txt"
-# A run that outgrows its estimate is stopped at the budget: a randomly sampled plane, whose many
-# small essential cycles make the minimal-cycle stage larger than the estimate foresees.
+# A run that outgrows its estimate is stopped at the budget. The estimate foresees the stages
+# of the clouds here (it is above their peaks); HOLES3D_TEST_ESTIMATE_SCALE shrinks it tenfold,
+# as a cloud it misjudges would, so the run starts under a budget below its peak.
 run generate plane_holes --points 16000 --out "$in/random_plane.ply" -q
 run detect "$in/random_plane.ply" --max-memory 1k --out "$in/d_guard/sub"
 taken=$(grep -o 'already take [0-9.]* MB' "$tmp/err" | grep -o '[0-9.]*')
-run detect "$in/random_plane.ply" --max-memory "$(more_than_taken 1)" --out "$in/d_guard/sub"
-estimate=$(grep -o 'would need about [0-9.]* MB' "$tmp/err" | grep -o '[0-9.]*')
+export HOLES3D_TEST_ESTIMATE_SCALE=0.1
 expect_error "--max-memory: a run growing past the budget is stopped" \
   "the run grew past the memory budget of [0-9.]+ MB \(--max-memory\), to [0-9.]+ MB resident, and was stopped" \
-  detect "$in/random_plane.ply" -q --max-memory "$(python3 -c 'import sys; print(int(float(sys.argv[1]) * 1.05e6))' "$estimate")" --out "$in/d_guard/sub"
+  detect "$in/random_plane.ply" -q --max-memory "$(more_than_taken 5)" --out "$in/d_guard/sub"
+unset HOLES3D_TEST_ESTIMATE_SCALE
 if [ ! -e "$in/d_guard" ]; then pass "--max-memory: a stopped run leaves no directory"; else fail "--max-memory: a stopped run" "left $(ls -R "$in/d_guard")"; fi
 expect_error "--max-memory 0" "--max-memory: expected a positive number of bytes such as 8G, 500M or 2e9, got '0'" \
   betti "$good" --max-memory 0
