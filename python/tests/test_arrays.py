@@ -102,7 +102,7 @@ def test_normals_are_checked(plane):
     (dict(method="magic"), "method: must be one of combined, feature, topological; got 'magic'"),
     (dict(boundary="best"), "boundary: must be one of tightest, minimal, search, constricted"),
     (dict(surface_rule="x"), "surface_rule: must be one of not_physical, parallel_chain"),
-    (dict(hole_plane="x"), "hole_plane: must be one of opening, boundary"),
+    (dict(hole_plane="x"), "hole_plane: must be one of sight, opening, boundary"),
     (dict(threads=0), "threads: must be at least 1, got 0"),
     (dict(progress=3), "progress: must be callable"),
 ])
