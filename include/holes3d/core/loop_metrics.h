@@ -74,11 +74,14 @@ struct Loop_metrics
 /// runs along it and covers nothing, however it projects.
 struct Patch_limits
 {
+  /// One unit normal per point; null: the projection rule.
   const Normal_vectors* normals = nullptr;
   /// The direction covering points face along instead of the loop's normal (unit length): the
   /// hole's axis when it has one (a loop's own plane tilts towards a wall it runs down).
   std::optional<std::array<double, 3>> facing_axis;
+  /// The patch's ball around the loop's centroid, in loop radii.
   double ball_factor = 1.5;
+  /// Least |n . axis| of a covering point (0.5: within 60 degrees of the axis).
   double min_facing = 0.5;
 };
 
