@@ -22,15 +22,22 @@ if(numpy_missing)
 endif()
 
 file(GLOB HOLES3D_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# detection_json.cpp (and run_record.cpp, which it uses): the options the module returns are
+# report.json's, from the same code.
 # NO_EXTRAS: without pybind11's link-time optimisation (GCC 12 then warns falsely in
 # pybind11's list caster, and the core's time is all in the static library anyway).
-pybind11_add_module(holes3d_python MODULE NO_EXTRAS ${HOLES3D_PYTHON_SOURCES})
+pybind11_add_module(holes3d_python MODULE NO_EXTRAS ${HOLES3D_PYTHON_SOURCES}
+                    ${PROJECT_SOURCE_DIR}/src/cli/detection_json.cpp
+                    ${PROJECT_SOURCE_DIR}/src/cli/run_record.cpp)
+target_include_directories(holes3d_python PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 if(CMAKE_BUILD_TYPE MATCHES "^(Release|MinSizeRel)$")
   pybind11_strip(holes3d_python)
 endif()
 set_target_properties(holes3d_python PROPERTIES OUTPUT_NAME holes3d
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
-target_link_libraries(holes3d_python PRIVATE holes3d holes3d_io holes3d_tools holes3d_warnings)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(holes3d_python PRIVATE holes3d holes3d_io holes3d_tools holes3d_warnings
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(holes3d_python PRIVATE HOLES3D_VERSION="${PROJECT_VERSION}")
 
 set(HOLES3D_PYTHON_INSTALL_DIR

@@ -3,6 +3,8 @@
 #include "arguments.h"
 #include "arrays.h"
 #include "bindings.h"
+
+#include "detection_json.h"
 #include "run_control.h"
 
 #include <holes3d/core/detection.h>
@@ -34,41 +36,8 @@ const std::vector<Hole_plane> hole_planes = {Hole_plane::sight, Hole_plane::open
 
 py::dict options_dict(const Detection_options& options)
 {
-  const auto& criteria = options.criteria;
-  const auto& classification = options.hole_classification;
-  py::dict dict;
-  dict["neighborhood"] = py::dict(py::arg("k") = options.neighborhood.k,
-                                  py::arg("epsilon") = options.neighborhood.epsilon,
-                                  py::arg("epsilon_factor") = options.neighborhood.epsilon_factor);
-  dict["criteria"] =
-      py::dict(py::arg("weights") = py::dict(py::arg("angle") = criteria.weights.angle,
-                                             py::arg("half_disc") = criteria.weights.half_disc,
-                                             py::arg("shape") = criteria.weights.shape),
-               py::arg("shape_kernel_width") =
-                   criteria.shape_kernel_width == Shape_kernel_width::plain_norm ? "plain_norm"
-                                                                                 : "squared_norm",
-               py::arg("gaussian_width_factor") = criteria.gaussian_width_factor);
-  dict["threshold"] = options.threshold;
-  dict["graph"] = py::dict(py::arg("max_total_weight") = options.graph.max_total_weight,
-                           py::arg("max_probability_weight") = options.graph.max_probability_weight,
-                           py::arg("loop_length_factor") = options.graph.loop_length_factor);
-  dict["method"] = to_string(options.method);
-  dict["boundary"] = to_string(options.boundary);
-  dict["reduction"] = options.reduction == Reduction::plain ? "plain" : "optimised";
-  dict["hole_classification"] =
-      py::dict(py::arg("surface_rule") = to_string(classification.surface_rule),
-               py::arg("angle_degrees") = classification.angle_degrees,
-               py::arg("chain_fraction") = classification.chain_fraction);
-  dict["hole_plane"] = to_string(options.hole_plane);
-  dict["patch_rule"] = to_string(options.patch_rule);
-  dict["outer_occupancy"] = options.outer_occupancy;
-  dict["min_hole_radius_factor"] = options.min_hole_radius_factor;
-  dict["rimless_min_radius_factor"] = options.rimless_min_radius_factor;
-  dict["chain_rule"] = to_string(options.chain_rule);
-  dict["chain_cover_factor"] = options.chain_cover_factor;
-  dict["open_chain_factor"] = options.open_chain_factor;
-  dict["notch_fraction"] = options.notch_fraction;
-  return dict;
+  // The very fields report.json writes (one list for both): its JSON, read by Python's json.
+  return py::module_::import("json").attr("loads")(cli::options_json(options).dump());
 }
 
 py::dict seconds_dict(const Stage_seconds& stages, double total)
