@@ -2,10 +2,12 @@
 #ifndef HOLES3D_PYTHON_ARGUMENTS_H
 #define HOLES3D_PYTHON_ARGUMENTS_H
 
+#include <holes3d/core/option_choices.h>
+
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace holes3d::python {
 
@@ -15,19 +17,15 @@ double positive_number(const char* name, double value);
 /// \throws std::invalid_argument (ValueError) naming `name` unless value >= 1.
 std::size_t positive_integer(const char* name, long long value);
 
-/// The value of `values` whose name (as the core's to_string spells it) is `text`.
+/// The choice of an enum option (Option_choices) named `text`.
 /// \throws std::invalid_argument (ValueError) naming `name` and listing the names.
 template <class Enum>
-Enum parse_choice(const char* name, const std::string& text, const std::vector<Enum>& values)
+Enum parse_choice(const char* name, const std::string& text)
 {
-  std::string list;
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (text == to_string(values[i]))
-      return values[i];
-    list += (i == 0 ? "" : ", ") + std::string(to_string(values[i]));
-  }
-  throw std::invalid_argument(std::string(name) + ": must be one of " + list + "; got '" + text +
-                              "'");
+  if (const std::optional<Enum> value = choice_value<Enum>(text))
+    return *value;
+  throw std::invalid_argument(std::string(name) + ": must be one of " + choice_names<Enum>(", ") +
+                              "; got '" + text + "'");
 }
 
 } // namespace holes3d::python

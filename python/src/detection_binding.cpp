@@ -20,20 +20,6 @@
 
 namespace holes3d::python {
 
-namespace {
-
-const std::vector<Detection_method> methods = {
-    Detection_method::combined, Detection_method::feature, Detection_method::topological};
-const std::vector<Boundary_kind> boundary_kinds = {Boundary_kind::tightest, Boundary_kind::minimal,
-                                                   Boundary_kind::search,
-                                                   Boundary_kind::constricted};
-const std::vector<Surface_rule> surface_rules = {Surface_rule::not_physical,
-                                                 Surface_rule::parallel_chain};
-const std::vector<Hole_plane> hole_planes = {Hole_plane::sight, Hole_plane::opening,
-                                             Hole_plane::boundary};
-
-} // namespace
-
 py::dict options_dict(const Detection_options& options)
 {
   // The very fields report.json writes (one list for both): its JSON, read by Python's json.
@@ -113,11 +99,11 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
     options.neighborhood.k = positive_integer("k", *k);
   if (threshold)
     options.threshold = *threshold; // the core checks the range and names it
-  options.method = parse_choice("method", method, methods);
-  options.boundary = parse_choice("boundary", boundary, boundary_kinds);
+  options.method = parse_choice<Detection_method>("method", method);
+  options.boundary = parse_choice<Boundary_kind>("boundary", boundary);
   options.hole_classification.surface_rule =
-      parse_choice("surface_rule", surface_rule, surface_rules);
-  options.hole_plane = parse_choice("hole_plane", hole_plane, hole_planes);
+      parse_choice<Surface_rule>("surface_rule", surface_rule);
+  options.hole_plane = parse_choice<Hole_plane>("hole_plane", hole_plane);
 
   const Point_coordinates points = points_from_array(points_object);
   std::optional<Normal_vectors> normals;

@@ -3,6 +3,8 @@
 #ifndef HOLES3D_CLI_ARGUMENTS_H
 #define HOLES3D_CLI_ARGUMENTS_H
 
+#include <holes3d/core/option_choices.h>
+
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -43,6 +45,17 @@ double parse_fraction(const std::string& option, const std::string& text);
 /// \throws Usage_error naming `option` and listing the names.
 std::size_t parse_choice(const std::string& option, const std::string& text,
                          const std::vector<std::string>& names);
+
+/// The choice of an enum option (Option_choices) named `text`.
+/// \throws Usage_error naming `option` and listing the names.
+template <class Enum>
+Enum parse_option_choice(const std::string& option, const std::string& text)
+{
+  std::vector<std::string> names;
+  for (const Option_choice<Enum>& choice : Option_choices<Enum>::all)
+    names.emplace_back(choice.name);
+  return Option_choices<Enum>::all[parse_choice(option, text, names)].value;
+}
 
 } // namespace holes3d::cli
 

@@ -23,28 +23,6 @@ namespace holes3d::cli {
 
 namespace {
 
-const std::vector<Detection_method> methods = {
-    Detection_method::combined, Detection_method::feature, Detection_method::topological};
-const std::vector<Surface_rule> surface_rules = {Surface_rule::not_physical,
-                                                 Surface_rule::parallel_chain};
-const std::vector<Hole_plane> hole_planes = {Hole_plane::sight, Hole_plane::opening,
-                                             Hole_plane::boundary};
-const std::vector<Patch_rule> patch_rules = {Patch_rule::projection, Patch_rule::facing};
-const std::vector<Chain_rule> chain_rules = {Chain_rule::chain_cover, Chain_rule::longest_path};
-const std::vector<Boundary_kind> boundary_kinds = {Boundary_kind::tightest, Boundary_kind::minimal,
-                                                   Boundary_kind::search,
-                                                   Boundary_kind::constricted};
-
-/// The value of `values` whose name (as the core spells it) is `text`.
-template <class Enum>
-Enum parse_enum(const std::string& option, const std::string& text, const std::vector<Enum>& values)
-{
-  std::vector<std::string> names;
-  for (Enum value : values)
-    names.emplace_back(to_string(value));
-  return values[parse_choice(option, text, names)];
-}
-
 std::string format(double value)
 {
   char text[32];
@@ -89,19 +67,19 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
                    "the topology cannot see (outer borders); feature: boundary-graph loops "
                    "only; topological: minimal 1-cycles and their constriction only (default: "
                    "combined)")
-      ->type_name("combined|feature|topological");
+      ->type_name(choice_names<Detection_method>("|"));
   detect
       ->add_option("--boundary", arguments.boundary,
                    "Which of a loop's boundaries loops.txt carries: tightest (the tightest "
                    "closed one on the rim), minimal (1-cycle), search (boundary-graph loop) or "
                    "constricted (default: tightest)")
-      ->type_name("tightest|minimal|search|constricted");
+      ->type_name(choice_names<Boundary_kind>("|"));
   detect
       ->add_option("--surface-rule", arguments.surface_rule,
                    "Which holes are surface holes: not_physical (every hole without an "
                    "orthogonal chain of 25 %) or parallel_chain (the thesis: a parallel chain "
                    "of 25 %, else unknown) (default: not_physical)")
-      ->type_name("not_physical|parallel_chain");
+      ->type_name(choice_names<Surface_rule>("|"));
   detect
       ->add_option("--hole-plane", arguments.hole_plane,
                    "The hole's plane in the classification: sight (the direction the "
@@ -109,21 +87,21 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
                    "along it; else as opening), opening (the least-squares plane of the "
                    "tightest 1-cycle around the hole, when there is one) or boundary (the "
                    "reported boundary's own, as in the thesis) (default: sight)")
-      ->type_name("sight|opening|boundary");
+      ->type_name(choice_names<Hole_plane>("|"));
   detect
       ->add_option("--patch-rule", arguments.patch_rule,
                    "Which points cover a loop when telling an outer border from a hole: facing "
                    "(those near the loop whose normal faces along the loop's normal) or "
                    "projection (every point of the patch projecting inside it) (default: "
                    "projection)")
-      ->type_name("projection|facing");
+      ->type_name(choice_names<Patch_rule>("|"));
   detect
       ->add_option("--chain-rule", arguments.chain_rule,
                    "Which boundary-graph paths that close no loop give boundary points (a "
                    "broken border): chain_cover (every long branch, length scaled by the "
                    "sampling irregularity) or longest_path (each component's longest path, as "
                    "before issue 12) (default: chain_cover)")
-      ->type_name("chain_cover|longest_path");
+      ->type_name(choice_names<Chain_rule>("|"));
   detect
       ->add_option("--notch-fraction", arguments.notch_fraction,
                    "A candidate hole lying on a boundary-graph component more than 1 / F times "
@@ -157,20 +135,20 @@ void run_detect_command(const Detect_arguments& arguments)
   if (!arguments.threshold.empty())
     options.threshold = parse_fraction("--threshold", arguments.threshold);
   if (!arguments.method.empty())
-    options.method = parse_enum("--method", arguments.method, methods);
+    options.method = parse_option_choice<Detection_method>("--method", arguments.method);
   if (!arguments.boundary.empty())
-    options.boundary = parse_enum("--boundary", arguments.boundary, boundary_kinds);
+    options.boundary = parse_option_choice<Boundary_kind>("--boundary", arguments.boundary);
   if (!arguments.surface_rule.empty())
     options.hole_classification.surface_rule =
-        parse_enum("--surface-rule", arguments.surface_rule, surface_rules);
+        parse_option_choice<Surface_rule>("--surface-rule", arguments.surface_rule);
   if (!arguments.hole_plane.empty())
-    options.hole_plane = parse_enum("--hole-plane", arguments.hole_plane, hole_planes);
+    options.hole_plane = parse_option_choice<Hole_plane>("--hole-plane", arguments.hole_plane);
   if (!arguments.chain_rule.empty())
-    options.chain_rule = parse_enum("--chain-rule", arguments.chain_rule, chain_rules);
+    options.chain_rule = parse_option_choice<Chain_rule>("--chain-rule", arguments.chain_rule);
   if (!arguments.notch_fraction.empty())
     options.notch_fraction = parse_fraction("--notch-fraction", arguments.notch_fraction);
   if (!arguments.patch_rule.empty())
-    options.patch_rule = parse_enum("--patch-rule", arguments.patch_rule, patch_rules);
+    options.patch_rule = parse_option_choice<Patch_rule>("--patch-rule", arguments.patch_rule);
 
   const Thread_limit threads(cloud_options.threads);
   const Execution execution = cloud_options.execution();

@@ -13,9 +13,6 @@ using namespace holes3d::tools;
 
 namespace {
 
-const std::vector<Detection_method> methods = {
-    Detection_method::combined, Detection_method::feature, Detection_method::topological};
-
 void refuse_with(bool given, const std::string& option, const std::string& mode)
 {
   if (given)
@@ -42,12 +39,8 @@ Evaluate_options checked(const Evaluate_arguments& a)
       detection.neighborhood.epsilon = parse_positive_number("--radius", a.radius);
     if (!a.threshold.empty())
       detection.threshold = parse_fraction("--threshold", a.threshold);
-    if (!a.method.empty()) {
-      std::vector<std::string> names;
-      for (Detection_method method : methods)
-        names.emplace_back(to_string(method));
-      detection.method = methods[parse_choice("--method", a.method, names)];
-    }
+    if (!a.method.empty())
+      detection.method = parse_option_choice<Detection_method>("--method", a.method);
   } else {
     if (a.detected.empty())
       throw Usage_error("evaluate: --gt needs --detected DIR (a detect output directory)");

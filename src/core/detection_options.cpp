@@ -1,4 +1,5 @@
 #include <holes3d/core/detection_options.h>
+#include <holes3d/core/option_choices.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -8,65 +9,23 @@ namespace holes3d {
 
 const char* to_string(Detection_method method)
 {
-  switch (method) {
-  case Detection_method::combined:
-    return "combined";
-  case Detection_method::feature:
-    return "feature";
-  case Detection_method::topological:
-    return "topological";
-  }
-  return "?";
+  return choice_name(method);
 }
-
 const char* to_string(Boundary_kind kind)
 {
-  switch (kind) {
-  case Boundary_kind::tightest:
-    return "tightest";
-  case Boundary_kind::minimal:
-    return "minimal";
-  case Boundary_kind::search:
-    return "search";
-  case Boundary_kind::constricted:
-    return "constricted";
-  }
-  return "?";
+  return choice_name(kind);
 }
-
 const char* to_string(Hole_plane plane)
 {
-  switch (plane) {
-  case Hole_plane::boundary:
-    return "boundary";
-  case Hole_plane::opening:
-    return "opening";
-  case Hole_plane::sight:
-    return "sight";
-  }
-  return "?";
+  return choice_name(plane);
 }
-
 const char* to_string(Patch_rule rule)
 {
-  switch (rule) {
-  case Patch_rule::projection:
-    return "projection";
-  case Patch_rule::facing:
-    return "facing";
-  }
-  return "?";
+  return choice_name(rule);
 }
-
 const char* to_string(Chain_rule rule)
 {
-  switch (rule) {
-  case Chain_rule::chain_cover:
-    return "chain_cover";
-  case Chain_rule::longest_path:
-    return "longest_path";
-  }
-  return "?";
+  return choice_name(rule);
 }
 
 void check_detection_options(const Detection_options& options, const char* function)

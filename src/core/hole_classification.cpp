@@ -1,6 +1,7 @@
 // The dot array of a loop and its longest cyclic chains (thesis Algorithm 4-1, made cyclic).
 #include <holes3d/core/hole_classification.h>
 
+#include <holes3d/core/option_choices.h>
 #include <holes3d/internal/plane_projection.h>
 
 #include <cmath>
@@ -26,7 +27,7 @@ const char* to_string(Loop_type type)
 
 const char* to_string(Surface_rule rule)
 {
-  return rule == Surface_rule::parallel_chain ? "parallel_chain" : "not_physical";
+  return choice_name(rule);
 }
 
 Dot_chain longest_cyclic_chain(const std::vector<bool>& flags)
