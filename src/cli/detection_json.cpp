@@ -2,21 +2,13 @@
 
 #include "run_record.h"
 
+#include <holes3d/core/option_choices.h>
+
 namespace holes3d::cli {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-const char* to_string(Shape_kernel_width width)
-{
-  return width == Shape_kernel_width::plain_norm ? "plain_norm" : "squared_norm";
-}
-
-const char* to_string(Reduction reduction)
-{
-  return reduction == Reduction::plain ? "plain" : "optimised";
-}
 
 Json chain_json(const Dot_chain& chain, double fraction)
 {
@@ -35,7 +27,7 @@ Json options_json(const Detection_options& options)
                        {{"angle", options.criteria.weights.angle},
                         {"half_disc", options.criteria.weights.half_disc},
                         {"shape", options.criteria.weights.shape}}},
-                      {"shape_kernel_width", to_string(options.criteria.shape_kernel_width)},
+                      {"shape_kernel_width", choice_name(options.criteria.shape_kernel_width)},
                       {"gaussian_width_factor", options.criteria.gaussian_width_factor}};
   json["threshold"] = options.threshold;
   json["graph"] = {{"max_total_weight", options.graph.max_total_weight},
@@ -43,7 +35,7 @@ Json options_json(const Detection_options& options)
                    {"loop_length_factor", options.graph.loop_length_factor}};
   json["method"] = to_string(options.method);
   json["boundary"] = to_string(options.boundary);
-  json["reduction"] = to_string(options.reduction);
+  json["reduction"] = choice_name(options.reduction);
   json["hole_classification"] = {
       {"surface_rule", to_string(options.hole_classification.surface_rule)},
       {"angle_degrees", options.hole_classification.angle_degrees},

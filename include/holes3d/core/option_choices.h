@@ -90,6 +90,25 @@ struct Option_choices<Chain_rule>
       {{Chain_rule::chain_cover, "chain_cover"}, {Chain_rule::longest_path, "longest_path"}}};
 };
 
+/// The choices of Reduction.
+template <>
+struct Option_choices<Reduction>
+{
+  /// Every choice.
+  static constexpr std::array<Option_choice<Reduction>, 2> all = {
+      {{Reduction::optimised, "optimised"}, {Reduction::plain, "plain"}}};
+};
+
+/// The choices of Shape_kernel_width.
+template <>
+struct Option_choices<Shape_kernel_width>
+{
+  /// Every choice.
+  static constexpr std::array<Option_choice<Shape_kernel_width>, 2> all = {
+      {{Shape_kernel_width::squared_norm, "squared_norm"},
+       {Shape_kernel_width::plain_norm, "plain_norm"}}};
+};
+
 /// The name of `value` ("?" for a value outside the enum's list).
 template <class Enum>
 const char* choice_name(Enum value)
