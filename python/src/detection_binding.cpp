@@ -88,8 +88,9 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
                             std::optional<double> radius, std::optional<long long> k,
                             std::optional<double> threshold, const std::string& method,
                             const std::string& boundary, const std::string& surface_rule,
-                            const std::string& hole_plane, std::optional<long long> threads,
-                            py::object progress)
+                            const std::string& hole_plane, const std::string& patch_rule,
+                            const std::string& chain_rule, std::optional<double> notch_fraction,
+                            std::optional<long long> threads, py::object progress)
 {
   const auto start = std::chrono::steady_clock::now();
   Detection_options options;
@@ -104,6 +105,10 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
   options.hole_classification.surface_rule =
       parse_choice<Surface_rule>("surface_rule", surface_rule);
   options.hole_plane = parse_choice<Hole_plane>("hole_plane", hole_plane);
+  options.patch_rule = parse_choice<Patch_rule>("patch_rule", patch_rule);
+  options.chain_rule = parse_choice<Chain_rule>("chain_rule", chain_rule);
+  if (notch_fraction)
+    options.notch_fraction = *notch_fraction; // the core checks the range and names it
 
   const Point_coordinates points = points_from_array(points_object);
   std::optional<Normal_vectors> normals;
@@ -152,6 +157,15 @@ Parameters
                 are all orthogonal to, when the loop encloses area seen along it; else as
                 "opening"), "opening" (its tightest 1-cycle) or "boundary" (the reported
                 boundary's own).
+  patch_rule    which points cover a loop when telling an outer border from a hole:
+                "projection" (every point of the patch projecting inside it) or "facing"
+                (those near the loop whose normal faces along the loop's normal).
+  chain_rule    which boundary-graph paths that close no loop give boundary points:
+                "chain_cover" (every long branch) or "longest_path" (each component's
+                longest path).
+  notch_fraction  a candidate hole on a boundary-graph component more than 1 / F times its
+                size is a notch of a longer border, not a hole; 0: off (None: the
+                command line's default), in [0, 1].
   threads       None: all cores; 1: sequential; N: at most N worker threads while the call
                 runs (TBB's process-wide limit). Results do not depend on it.
   progress      None, or progress(stage, fraction) called as each stage starts (fraction of
@@ -454,6 +468,7 @@ void bind_detection(py::module_& m)
       .def("__repr__", &detection_repr);
 
   std::string doc = detect_doc;
+  const Detection_options defaults; // the keywords' defaults are the command line's
   describe_fields(m.attr("Detection"), "Detection", doc);
   describe_fields(m.attr("Detected_loop"), "Detected_loop (each of loops and holes)", doc);
   describe_fields(m.attr("Loop_boundary"), "Loop_boundary", doc);
@@ -462,9 +477,13 @@ void bind_detection(py::module_& m)
   describe_fields(m.attr("Dot_chain"), "Dot_chain", doc);
   m.def("detect", &run_detect, doc.c_str(), py::arg("points"), py::arg("normals") = py::none(),
         py::kw_only(), py::arg("radius") = py::none(), py::arg("k") = py::none(),
-        py::arg("threshold") = py::none(), py::arg("method") = "combined",
-        py::arg("boundary") = "tightest", py::arg("surface_rule") = "not_physical",
-        py::arg("hole_plane") = "sight", py::arg("threads") = py::none(),
+        py::arg("threshold") = py::none(), py::arg("method") = choice_name(defaults.method),
+        py::arg("boundary") = choice_name(defaults.boundary),
+        py::arg("surface_rule") = choice_name(defaults.hole_classification.surface_rule),
+        py::arg("hole_plane") = choice_name(defaults.hole_plane),
+        py::arg("patch_rule") = choice_name(defaults.patch_rule),
+        py::arg("chain_rule") = choice_name(defaults.chain_rule),
+        py::arg("notch_fraction") = py::none(), py::arg("threads") = py::none(),
         py::arg("progress") = py::none());
 }
 
