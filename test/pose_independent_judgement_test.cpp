@@ -71,6 +71,21 @@ TEST_CASE("pose-independent judgement: a one-layer tube bent by 120 degrees has 
   CHECK(count_type(detect_holes_in_coordinates(scene.points), Loop_type::outer) > 0);
 }
 
+TEST_CASE("pose-independent judgement: an open cup's rim stays an outer border under the facing "
+          "rule",
+          "[judgement]")
+{
+  // The bottom spans the rim but lies 2.25 rim radii below it, beyond the facing rule's ball,
+  // and the wall runs along the axis: the facing patch covers nothing. The rim is the only
+  // border of the cup, though, so no passage leads on from it.
+  const Scene scene = scene_of(Scene_kind::mug, 5000, {});
+  Detection_options facing;
+  facing.patch_rule = Patch_rule::facing;
+  const Detection detection = detect_holes_in_coordinates(scene.points, facing);
+  CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
+  CHECK(count_type(detection, Loop_type::outer) == 1);
+}
+
 TEST_CASE("pose-independent judgement: a bore through a thick plate scanned at 20 degrees is a "
           "physical hole",
           "[judgement]")

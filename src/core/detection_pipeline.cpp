@@ -143,6 +143,7 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
 
   if (!detection.loops.empty() && !clock.start("classification", 0.97))
     return cancelled(detection, clock);
+  judge.judge_sole_borders(detection.loops);
   internal::classify_loops(detection.loops, points, neighborhood.graph, per_point.normals,
                            per_point.candidates, options, judge.axis_margin());
   internal::order_loops(detection.loops);

@@ -2,6 +2,7 @@
 
 #include "hole_axis.h"
 
+#include <holes3d/internal/disjoint_sets.h>
 #include <holes3d/internal/vector_3.h>
 
 #include <algorithm>
@@ -37,8 +38,6 @@ Loop_judge::Loop_judge(const Point_coordinates& points, const Neighborhood_graph
     : points_(points), graph_(graph), criteria_(criteria), normals_(normals), spacing_(spacing),
       epsilon_(epsilon), irregularity_(irregularity), options_(options), marks_(points.size())
 {
-  if (options.patch_rule == Patch_rule::facing)
-    patch_limits_.normals = &normals;
   probabilities_.reserve(criteria.size());
   for (const Boundary_criteria& c : criteria)
     probabilities_.push_back(c.probability);
@@ -46,13 +45,53 @@ Loop_judge::Loop_judge(const Point_coordinates& points, const Neighborhood_graph
 
 Loop_boundary Loop_judge::measure(const std::vector<Point_id>& loop)
 {
+  return measure(loop, options_.patch_rule);
+}
+
+Loop_boundary Loop_judge::measure(const std::vector<Point_id>& loop, Patch_rule rule)
+{
   std::vector<Point_id> rotated = rotate_to_shortest_closing_step(loop, points_);
-  if (patch_limits_.normals && rotated.size() >= 3)
-    patch_limits_.facing_axis = hole_axis(points_, graph_, normals_, rotated,
-                                          options_.hole_classification.angle_degrees, marks_);
+  Patch_limits limits;
+  if (rule == Patch_rule::facing) {
+    limits.normals = &normals_;
+    if (rotated.size() >= 3)
+      limits.facing_axis = hole_axis(points_, graph_, normals_, rotated,
+                                     options_.hole_classification.angle_degrees, marks_);
+  }
   Loop_metrics metrics = measure_loop(points_, graph_, probabilities_, rotated, spacing_,
-                                      2 * epsilon_, marks_, patch_limits_);
+                                      2 * epsilon_, marks_, limits);
   return Loop_boundary{std::move(rotated), metrics};
+}
+
+void Loop_judge::judge_sole_borders(std::vector<Detected_loop>& loops)
+{
+  if (options_.patch_rule != Patch_rule::facing)
+    return;
+  // The boundary each loop was judged by: the boundary-graph loop, else its minimal 1-cycle.
+  const auto judged = [](Detected_loop& loop) -> Loop_boundary& {
+    return loop.search ? *loop.search : *loop.minimal;
+  };
+  Disjoint_sets<Point_id> surfaces(points_.size());
+  for (std::size_t p = 0; p < points_.size(); ++p)
+    for (Point_id q : graph_.neighbors(static_cast<Point_id>(p)))
+      surfaces.unite(static_cast<Point_id>(p), q);
+  std::vector<Point_id> surface_of(loops.size());
+  std::vector<std::size_t> borders(points_.size(), 0);
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    surface_of[i] = surfaces.find(judged(loops[i]).vertices.front());
+    if (!loops[i].rimless)
+      ++borders[surface_of[i]];
+  }
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    Detected_loop& loop = loops[i];
+    if (!loop.is_hole() || loop.rimless || borders[surface_of[i]] != 1)
+      continue;
+    Loop_boundary projected = measure(judged(loop).vertices, Patch_rule::projection);
+    if (judge(projected.metrics, local_spacing(projected.vertices)) != Loop_verdict::outer)
+      continue;
+    loop.type = Loop_type::outer;
+    judged(loop) = std::move(projected);
+  }
 }
 
 double Loop_judge::local_spacing(const std::vector<Point_id>& loop) const

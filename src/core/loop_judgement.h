@@ -24,12 +24,23 @@ public:
              double spacing, double epsilon, double irregularity, const Detection_options& options);
 
   /// The loop started after its shortest step (a reader that checks only the closing step
-  /// sees the tightest one) and its metrics; a step longer than 2 epsilon opens it.
+  /// sees the tightest one) and its metrics, its patch covered by Detection_options::patch_rule;
+  /// a step longer than 2 epsilon opens it.
   Loop_boundary measure(const std::vector<Point_id>& loop);
+  /// The same with the patch covered by `rule`.
+  Loop_boundary measure(const std::vector<Point_id>& loop, Patch_rule rule);
   /// The mean r_p of the loop's vertices.
   double local_spacing(const std::vector<Point_id>& loop) const;
   /// `local_spacing` of the loop's vertices.
   Loop_verdict judge(const Loop_metrics& metrics, double local_spacing) const;
+
+  /// Under Patch_rule::facing, each hole with a rim that is the only loop with a rim on its
+  /// connected component of the neighbourhood graph is judged again by the projection rule,
+  /// and becomes an outer border (its judged boundary measured so) when data fill it then. A
+  /// passage's far wall covers an opening only where the passage leads on to another border (a
+  /// bent tube's other end, a bore's other mouth); the only border of a surface bounds all of
+  /// it, so what covers its projection is the surface's own cap (a cup's bottom, however deep).
+  void judge_sole_borders(std::vector<Detected_loop>& loops);
 
   /// 2 x the average spacing: how far a through-hole's 1-cycles may stray from its loop's axis.
   double axis_margin() const { return 2 * spacing_; }
@@ -40,7 +51,6 @@ private:
   const std::vector<Boundary_criteria>& criteria_;
   const Normal_vectors& normals_;
   std::vector<double> probabilities_;
-  Patch_limits patch_limits_;
   double spacing_;
   double epsilon_;
   double irregularity_;
