@@ -1,7 +1,7 @@
 // The outer/hole judgement and the hole's axis do not depend on how the surface lies in space
 // (issue 12 item 3): small generated scenes, estimated normals, each rule beside the one it
-// replaces (Patch_rule::facing against the default projection, Hole_plane::sight, the default,
-// against opening).
+// replaces (Patch_rule::facing, the default, against projection, Hole_plane::sight, the
+// default, against opening).
 #include <holes3d/core/detection.h>
 #include <holes3d/tools/synthetic_scenes.h>
 
@@ -62,26 +62,22 @@ TEST_CASE("pose-independent judgement: a one-layer tube bent by 120 degrees has 
   Scene_options options;
   options.bend = 120;
   const Scene scene = scene_of(Scene_kind::bent_pipe, 3000, options);
-  Detection_options facing;
-  facing.patch_rule = Patch_rule::facing;
-  const Detection detection = detect_holes_in_coordinates(scene.points, facing);
+  const Detection detection = detect_holes_in_coordinates(scene.points);
   CHECK(count_type(detection, Loop_type::outer) == 0);
   CHECK(count_type(detection, Loop_type::physical) >= 2);
 
-  CHECK(count_type(detect_holes_in_coordinates(scene.points), Loop_type::outer) > 0);
+  Detection_options projection;
+  projection.patch_rule = Patch_rule::projection;
+  CHECK(count_type(detect_holes_in_coordinates(scene.points, projection), Loop_type::outer) > 0);
 }
 
-TEST_CASE("pose-independent judgement: an open cup's rim stays an outer border under the facing "
-          "rule",
-          "[judgement]")
+TEST_CASE("pose-independent judgement: an open cup's rim stays an outer border", "[judgement]")
 {
   // The bottom spans the rim but lies 2.25 rim radii below it, beyond the facing rule's ball,
   // and the wall runs along the axis: the facing patch covers nothing. The rim is the only
   // border of the cup, though, so no passage leads on from it.
   const Scene scene = scene_of(Scene_kind::mug, 5000, {});
-  Detection_options facing;
-  facing.patch_rule = Patch_rule::facing;
-  const Detection detection = detect_holes_in_coordinates(scene.points, facing);
+  const Detection detection = detect_holes_in_coordinates(scene.points);
   CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
   CHECK(count_type(detection, Loop_type::outer) == 1);
 }
@@ -96,14 +92,14 @@ TEST_CASE("pose-independent judgement: a bore through a thick plate scanned at 2
   options.thickness = 0.45;
   options.view_angle = 20;
   const Scene scene = scene_of(Scene_kind::plate_drilled_scan, 6000, options);
-  Detection_options facing;
-  facing.patch_rule = Patch_rule::facing;
-  const Detection detection = detect_holes_in_coordinates(scene.points, facing);
+  const Detection detection = detect_holes_in_coordinates(scene.points);
   CHECK(loop_on_rim(detection, scene, Loop_type::physical).type == Loop_type::physical);
   CHECK(loop_on_rim(detection, scene, Loop_type::surface).type == Loop_type::surface);
   CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
 
-  const Detection before = detect_holes_in_coordinates(scene.points);
+  Detection_options projection;
+  projection.patch_rule = Patch_rule::projection;
+  const Detection before = detect_holes_in_coordinates(scene.points, projection);
   CHECK(loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::outer);
 }
 

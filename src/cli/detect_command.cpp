@@ -113,9 +113,9 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
   detect
       ->add_option("--patch-rule", arguments.patch_rule,
                    "Which points cover a loop when telling an outer border from a hole: facing "
-                   "(those near the loop whose normal faces along the loop's normal) or "
-                   "projection (every point of the patch projecting inside it) (default: "
-                   "projection)")
+                   "(those near the loop whose normal faces along the loop's normal; the only "
+                   "border of a surface is also judged by projection) or projection (every "
+                   "point of the patch projecting inside it) (default: facing)")
       ->type_name("projection|facing");
   detect
       ->add_option("--chain-rule", arguments.chain_rule,

@@ -54,7 +54,8 @@ enum class Patch_rule {
   projection,
   /// Those of them near the loop (Patch_limits) whose normal faces along the loop's normal: a
   /// bent tube's far part or a bore's wall seen through the hole projects inside the opening,
-  /// but does not span it.
+  /// but does not span it. A hole that is the only border of its surface (no passage leads on
+  /// from it) gets the projection rule's verdict when that says outer: a cup's deep bottom.
   facing
 };
 
@@ -101,10 +102,10 @@ struct Detection_options
   Hole_classification_options hole_classification;
   /// Whose plane is a hole's plane in the classification.
   Hole_plane hole_plane = Hole_plane::sight;
-  /// Which points of the patch a loop bounds count in its occupancy and empty circle.
-  /// `projection` by default: `facing` fixes bent tubes and thick plates seen at an angle but
-  /// judges a cup's rim (d10) a hole, its bottom lying beyond the ball.
-  Patch_rule patch_rule = Patch_rule::projection;
+  /// Which points of the patch a loop bounds count in its occupancy and empty circle. `facing`
+  /// (bent tubes and thick plates seen at an angle); a loop that is the only border of its
+  /// surface is judged by `projection` as well (Loop_judge::judge_sole_borders: a cup's rim).
+  Patch_rule patch_rule = Patch_rule::facing;
   /// A loop is an outer border when its interior occupancy exceeds this (or the data lie
   /// inside it).
   double outer_occupancy = 0.5;
