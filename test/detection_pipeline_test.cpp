@@ -341,6 +341,26 @@ TEST_CASE("detect_holes_in_coordinates: sequential and parallel give identical r
   }
 }
 
+TEST_CASE("detect_holes_in_coordinates: from the scale pass, the result of the points alone",
+          "[loops]")
+{
+  const Detection a = detect(Detection_method::combined);
+  const Detection b = detect_holes_in_coordinates(
+      Nearest_neighbors(cloud(), Detection_options().neighborhood.k, Execution::parallel));
+  CHECK(a.diagnostics.graph_edges == b.diagnostics.graph_edges);
+  CHECK(a.diagnostics.scale.average_spacing == b.diagnostics.scale.average_spacing);
+  CHECK(a.per_point.normals == b.per_point.normals);
+  CHECK(a.per_point.boundary_points == b.per_point.boundary_points);
+  CHECK(a.per_point.loop_of_point == b.per_point.loop_of_point);
+  REQUIRE(a.loops.size() == b.loops.size());
+  for (std::size_t h = 0; h < a.loops.size(); ++h)
+    CHECK(same_boundary(a.loops[h].search, b.loops[h].search));
+  Detection_options other_k;
+  other_k.neighborhood.k = 12;
+  CHECK_THROWS_AS(detect_holes_in_coordinates(Nearest_neighbors(cloud(), 24), other_k),
+                  std::invalid_argument);
+}
+
 TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options", "[loops]")
 {
   const Point_coordinates& points = cloud();

@@ -1,7 +1,9 @@
 // Neighbourhood graph (ALGORITHMS.md sections 0-1) and Rips 2-skeleton (section 3.1) against
 // brute force.
+#include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/rips_complex_2.h>
+#include <holes3d/tools/synthetic_scenes.h>
 
 #include "support/clouds.h"
 
@@ -12,7 +14,9 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
 #include <tuple>
+#include <utility>
 
 using namespace holes3d;
 
@@ -33,17 +37,45 @@ double distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+// Brute force: N_k by (distance, id), N_eps inclusive, then symmetrised; rows ascending.
+std::vector<std::vector<Point_id>> brute_force_graph(const Point_coordinates& points, std::size_t k,
+                                                     double epsilon)
+{
+  std::vector<std::set<Point_id>> rows(points.size());
+  for (Point_id p = 0; p < points.size(); ++p) {
+    std::vector<std::pair<double, Point_id>> others;
+    for (Point_id q = 0; q < points.size(); ++q)
+      if (q != p)
+        others.emplace_back(distance(points[p], points[q]), q);
+    std::sort(others.begin(), others.end());
+    for (std::size_t r = 0; r < others.size(); ++r)
+      if (r < k || others[r].first <= epsilon) {
+        rows[p].insert(others[r].second);
+        rows[others[r].second].insert(p);
+      }
+  }
+  std::vector<std::vector<Point_id>> result;
+  for (const auto& row : rows)
+    result.emplace_back(row.begin(), row.end());
+  return result;
+}
+
+double cgal_average_spacing(const Point_coordinates& points)
+{
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Kernel::Point_3> cgal_points;
+  for (const auto& p : points)
+    cgal_points.emplace_back(p[0], p[1], p[2]);
+  return CGAL::compute_average_spacing<CGAL::Sequential_tag>(cgal_points, 6);
+}
+
 } // namespace
 
 TEST_CASE("build_neighborhood: average spacing equals CGAL's compute_average_spacing",
           "[core][neighborhood]")
 {
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   const Point_coordinates points = random_cloud(500, 7);
-  std::vector<Kernel::Point_3> cgal_points;
-  for (const auto& p : points)
-    cgal_points.emplace_back(p[0], p[1], p[2]);
-  const double expected = CGAL::compute_average_spacing<CGAL::Sequential_tag>(cgal_points, 6);
+  const double expected = cgal_average_spacing(points);
   const Neighborhood neighborhood = build_neighborhood(points, {});
   CHECK(neighborhood.scale.average_spacing == Approx(expected).epsilon(1e-12));
   CHECK(neighborhood.scale.epsilon == Approx(2.5 * expected).epsilon(1e-12));
@@ -62,26 +94,62 @@ TEST_CASE("build_neighborhood: symmetric union of k nearest and epsilon ball",
   REQUIRE(graph.number_of_points() == points.size());
   CHECK(neighborhood.scale.epsilon == 0.04);
 
-  // Brute force: N_k by (distance, id), N_eps inclusive, then symmetrise.
-  std::vector<std::set<Point_id>> expected(points.size());
-  for (Point_id p = 0; p < points.size(); ++p) {
-    std::vector<std::pair<double, Point_id>> others;
-    for (Point_id q = 0; q < points.size(); ++q)
-      if (q != p)
-        others.emplace_back(distance(points[p], points[q]), q);
-    std::sort(others.begin(), others.end());
-    for (std::size_t r = 0; r < others.size(); ++r)
-      if (r < options.k || others[r].first <= options.epsilon) {
-        expected[p].insert(others[r].second);
-        expected[others[r].second].insert(p);
-      }
-  }
+  const auto expected = brute_force_graph(points, options.k, options.epsilon);
   for (Point_id p = 0; p < points.size(); ++p) {
     const auto row = graph.neighbors(p);
     CHECK(std::is_sorted(row.begin(), row.end()));
-    CHECK(std::vector<Point_id>(row.begin(), row.end()) ==
-          std::vector<Point_id>(expected[p].begin(), expected[p].end()));
+    CHECK(std::vector<Point_id>(row.begin(), row.end()) == expected[p]);
   }
+}
+
+TEST_CASE("Nearest_neighbors: the one scale pass gives the spacing, balls and graph of separate "
+          "computations",
+          "[core][neighborhood]")
+{
+  tools::Scene_options scene_options;
+  scene_options.points = 2000;
+  const Point_coordinates points =
+      tools::generate_scene(tools::Scene_kind::plane_holes, scene_options).points;
+  const Neighborhood_options options; // k = 24, the default radius
+  Nearest_neighbors nearest(points, options.k, Execution::parallel);
+  CHECK(&nearest.points() == &points);
+  CHECK(nearest.k() == options.k);
+  const double spacing = cgal_average_spacing(points);
+  CHECK(nearest.average_spacing() == Approx(spacing).epsilon(1e-12));
+
+  // The size guard's ball searches: every point within the radius, and none much beyond.
+  for (const double radius : {0.0, 2 * spacing, 7 * spacing, 100.0})
+    for (const Point_id p : {Point_id(0), Point_id(777), Point_id(1999)}) {
+      std::vector<Point_id> near = {Point_id(5)}; // appended to, not replaced
+      nearest.append_points_near(p, radius, near);
+      CHECK(near.front() == 5);
+      const std::set<Point_id> found(near.begin() + 1, near.end());
+      CHECK(found.size() == near.size() - 1);
+      std::set<Point_id> within;
+      for (Point_id q = 0; q < points.size(); ++q)
+        if (distance(points[p], points[q]) <= radius)
+          within.insert(q);
+      CHECK(std::includes(found.begin(), found.end(), within.begin(), within.end()));
+      for (Point_id q : found)
+        CHECK(distance(points[p], points[q]) <= radius * (1 + 1e-6) + 1e-12);
+    }
+
+  const Neighborhood neighborhood =
+      build_neighborhood(std::move(nearest), options, Execution::parallel);
+  CHECK(neighborhood.scale.average_spacing == Approx(spacing).epsilon(1e-12));
+  const auto expected = brute_force_graph(points, options.k, neighborhood.scale.epsilon);
+  for (Point_id p = 0; p < points.size(); ++p) {
+    const auto row = neighborhood.graph.neighbors(p);
+    CHECK(std::vector<Point_id>(row.begin(), row.end()) == expected[p]);
+  }
+  // Used up: its tree is gone.
+  std::vector<Point_id> near;
+  CHECK_THROWS_AS(nearest.append_points_near(0, 1.0, near), std::logic_error);
+  CHECK_THROWS_AS(build_neighborhood(std::move(nearest), options), std::invalid_argument);
+  Neighborhood_options other_k;
+  other_k.k = 12;
+  CHECK_THROWS_AS(build_neighborhood(Nearest_neighbors(points, 24), other_k),
+                  std::invalid_argument);
 }
 
 TEST_CASE("build_neighborhood: ties in the k-th distance go to the smaller id",

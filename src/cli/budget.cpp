@@ -129,53 +129,74 @@ double estimated_bytes(double points, const Size_estimate& estimate)
   return estimate_scale() * (200 * points + 48 * estimate.graph_edges + 80 * estimate.rips_edges);
 }
 
+namespace {
+
+std::string budget_text(const Budget& budget)
+{
+  return bytes_text(budget.bytes) +
+         (budget.bytes_given ? " (--max-memory)" : " (half the physical memory; see --max-memory)");
+}
+
+std::string memory_problem(double points, const Size_estimate& estimate, const Budget& budget)
+{
+  return "would need about " + bytes_text(budget.used + estimated_bytes(points, estimate)) +
+         " for an estimated " + short_number(estimate.graph_edges) +
+         " edges, more than the memory budget of " + budget_text(budget);
+}
+
+bool fits_in_memory(double points, const Size_estimate& estimate, const Budget& budget)
+{
+  return budget.used + estimated_bytes(points, estimate) <= budget.bytes;
+}
+
+} // namespace
+
+Budget nearest_neighbors_budget(double points, std::size_t k)
+{
+  Budget budget = default_budget();
+  budget.used = resident_bytes();
+  if (budget.used >= budget.bytes)
+    throw Usage_error("the program and the cloud of " + count(points) + " points already take " +
+                      bytes_text(budget.used) + ", the memory budget is " + budget_text(budget));
+  Size_estimate k_only; // no pair within the radius: the k nearest alone
+  k_only.graph_edges = points * 1.5 * std::min(static_cast<double>(k), points - 1) / 2;
+  if (!fits_in_memory(points, k_only, budget))
+    throw Usage_error("--k " + std::to_string(k) + ": the k nearest neighbours alone " +
+                      memory_problem(points, k_only, budget) + "; use a smaller --k");
+  return budget;
+}
+
 void check_budget(const Graph_sampler& sampler, double points, double radius, bool is_default,
-                  std::size_t k, const Budget& budget,
-                  const std::function<double()>& default_radius)
+                  const Budget& budget, double default_radius)
 {
   const auto rms_degree = [points](const Size_estimate& estimate) {
     return std::sqrt(2 * estimate.wedges / points);
   };
-  if (budget.used >= budget.bytes)
-    throw Usage_error(
-        "the program and the cloud of " + count(points) + " points already take " +
-        bytes_text(budget.used) + ", the memory budget is " + bytes_text(budget.bytes) +
-        (budget.bytes_given ? " (--max-memory)" : " (half the physical memory; see --max-memory)"));
   const auto fits = [&](const Size_estimate& estimate) {
-    return budget.used + estimated_bytes(points, estimate) <= budget.bytes &&
+    return fits_in_memory(points, estimate, budget) &&
            (estimate.wedges <= budget.free_wedges || rms_degree(estimate) <= budget.degree);
   };
   const Size_estimate estimate = sampler.at(radius);
   if (fits(estimate))
     return;
 
-  const double bytes = budget.used + estimated_bytes(points, estimate);
   const std::string problem =
-      bytes > budget.bytes
-          ? "would need about " + bytes_text(bytes) + " for an estimated " +
-                short_number(estimate.graph_edges) + " edges, more than the memory budget of " +
-                bytes_text(budget.bytes) +
-                (budget.bytes_given ? " (--max-memory)"
-                                    : " (half the physical memory; see --max-memory)")
+      !fits_in_memory(points, estimate, budget)
+          ? memory_problem(points, estimate, budget)
           : "would put about " + count(rms_degree(estimate)) +
                 " points in each neighbourhood (estimated root mean square; the limit is " +
                 count(budget.degree) + "): not a local scale, and the triangle work (" +
                 short_number(estimate.wedges) + " candidates) grows with its square";
-  Size_estimate k_only; // no pair within the radius: the k nearest alone
-  k_only.graph_edges = points * 1.5 * std::min(static_cast<double>(k), points - 1) / 2;
-  if (!fits(k_only))
-    throw Usage_error("--k " + std::to_string(k) + ": the k nearest neighbours alone " + problem +
-                      "; use a smaller --k");
   const std::string what =
       is_default ? "the default radius (2.5 x spacing, about " + short_number(radius) + ")"
                  : "--radius " + short_number(radius);
   const double fitting = sampler.largest_radius(radius, fits);
   std::string advice = "; pass a smaller --radius";
   // A default radius over a memory budget the user set is no sign of outliers.
-  const std::string why =
-      !is_default           ? " (the default would be about " + short_number(default_radius()) + ")"
-      : !budget.bytes_given ? " (far outliers inflate the average spacing)"
-                            : "";
+  const std::string why = !is_default
+                              ? " (the default would be about " + short_number(default_radius) + ")"
+                          : !budget.bytes_given ? " (far outliers inflate the average spacing)"
+                                                : "";
   if (fitting > 0)
     // Strictly inside the fitting bin: its end belongs to the next bin.
     advice = "; a --radius up to about " + radius_below(fitting * 0.999) + " fits" + why;

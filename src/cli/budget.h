@@ -12,7 +12,6 @@
 #include "graph_estimate.h"
 
 #include <cstddef>
-#include <functional>
 #include <string>
 
 namespace holes3d::cli {
@@ -50,12 +49,17 @@ double resident_bytes();
 /// and ends the process with exit code 2, its outputs removed (interruption.h).
 void guard_memory(const Budget& budget);
 
+/// The budget of a run on that many points (budget.used: what the process holds now), once it
+/// is known to leave room for the k nearest neighbours alone, before they are searched.
+/// \throws Usage_error if the process already takes the budget, or the k nearest do not fit.
+Budget nearest_neighbors_budget(double points, std::size_t k);
+
 /// Refuses a radius whose estimated graph exceeds the budget, with a message that names a radius
-/// that fits (and the default radius, computed only then, when the radius was the user's).
+/// that fits (and the default radius when the radius was the user's).
+/// \pre the budget is nearest_neighbors_budget's, for the same points and k.
 /// \throws Usage_error
 void check_budget(const Graph_sampler& sampler, double points, double radius, bool is_default,
-                  std::size_t k, const Budget& budget,
-                  const std::function<double()>& default_radius);
+                  const Budget& budget, double default_radius);
 
 } // namespace holes3d::cli
 

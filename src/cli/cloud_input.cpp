@@ -5,7 +5,6 @@
 #include "budget.h"
 #include "graph_estimate.h"
 
-#include <holes3d/core/spacing.h>
 #include <holes3d/io/read_point_cloud.h>
 
 #include <algorithm>
@@ -61,21 +60,23 @@ Point_cloud read_cloud_with_normals(const std::string& path)
   return cloud;
 }
 
-void check_graph_size(const Point_coordinates& points, const std::string& path,
-                      const Neighborhood_options& options, Execution execution)
+Nearest_neighbors checked_nearest_neighbors(const Point_coordinates& points,
+                                            const std::string& path,
+                                            const Neighborhood_options& options,
+                                            Execution execution, Stage_clock& clock)
 {
-  const auto default_radius = [&] {
-    return options.epsilon_factor * average_spacing(points, execution);
-  };
-  const double used = options.epsilon > 0 ? options.epsilon : default_radius();
+  clock.start("nearest", 0);
+  const double n = static_cast<double>(points.size());
+  const Budget budget = nearest_neighbors_budget(n, options.k);
+  Nearest_neighbors nearest(points, options.k, execution);
+  clock.start("estimate", 0);
+  const double default_radius = options.epsilon_factor * nearest.average_spacing();
+  const double used = options.epsilon > 0 ? options.epsilon : default_radius;
   if (!(used > 0))
     throw Input_error(path, "the average spacing is 0 (each point coincides with its 6 nearest "
                             "neighbours); pass --radius");
-  const Graph_sampler sampler(points, options.k, used, execution);
-  const double n = static_cast<double>(points.size());
-  Budget budget = default_budget();
-  budget.used = resident_bytes();
-  check_budget(sampler, n, used, options.epsilon == 0, options.k, budget, default_radius);
+  const Graph_sampler sampler(nearest, used, execution);
+  check_budget(sampler, n, used, options.epsilon == 0, budget, default_radius);
   guard_memory(budget);
 
   // The scale's other end: a radius below the nearest-neighbour distances is a slip of units,
@@ -85,9 +86,9 @@ void check_graph_size(const Point_coordinates& points, const std::string& path,
                                ? "--radius " + short_number(used)
                                : "the default radius (about " + short_number(used) + ")";
   const auto default_advice = [&] {
-    const double radius = options.epsilon > 0 ? default_radius() : 0;
-    return radius > 0 ? "; the default radius would be about " + short_number(radius)
-                      : std::string();
+    return options.epsilon > 0 && default_radius > 0
+               ? "; the default radius would be about " + short_number(default_radius)
+               : std::string();
   };
   if (estimate.rips_edges < 0.5 * n)
     throw Usage_error(what + ": most points have no other point within it (an estimated " +
@@ -99,6 +100,8 @@ void check_graph_size(const Point_coordinates& points, const std::string& path,
               << " spans the whole cloud: every pair of points is joined, so no hole can be "
                  "seen at this scale"
               << default_advice() << std::endl;
+  clock.stop();
+  return nearest;
 }
 
 } // namespace holes3d::cli

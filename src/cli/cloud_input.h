@@ -1,9 +1,11 @@
-// The first two steps of every command: read the cloud, and refuse a radius (or k) whose graph
-// would not fit before building anything.
+// The first steps of every command: read the cloud, find its nearest neighbours, and refuse a
+// radius (or k) whose graph would not fit before building it.
 #ifndef HOLES3D_CLI_CLOUD_INPUT_H
 #define HOLES3D_CLI_CLOUD_INPUT_H
 
+#include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
+#include <holes3d/core/stage_clock.h>
 #include <holes3d/core/types.h>
 #include <holes3d/io/read_point_cloud.h>
 
@@ -20,15 +22,19 @@ Point_coordinates read_cloud(const std::string& path);
 /// \throws holes3d::Input_error
 Point_cloud read_cloud_with_normals(const std::string& path);
 
-/// Checks the graph of `options` (epsilon 0: epsilon_factor x the exact average spacing)
-/// against the memory and locality budget (the memory the process already holds included), and
-/// refuses a radius within which most points have no neighbour; warns (stderr) when the radius
-/// joins every pair of points. Then holds the rest of the run to the memory budget
-/// (guard_memory).
+/// The scale pass (Nearest_neighbors) of `points` for options.k, then the graph of `options`
+/// (epsilon 0: epsilon_factor x the pass's average spacing) checked against the memory and
+/// locality budget (the memory the process held before the pass included): refuses a radius
+/// within which most points have no neighbour, and warns (stderr) when the radius joins every
+/// pair of points. Then holds the rest of the run to the memory budget (guard_memory). The
+/// pass is timed as stage "nearest", the check as "estimate".
 /// \throws holes3d::Input_error if the default radius is 0 (coincident points), Usage_error if
-///         the budget is exceeded or the radius is that small.
-void check_graph_size(const Point_coordinates& points, const std::string& path,
-                      const Neighborhood_options& options, Execution execution);
+///         the budget is exceeded (by the k nearest alone: before the pass) or the radius is
+///         that small.
+Nearest_neighbors checked_nearest_neighbors(const Point_coordinates& points,
+                                            const std::string& path,
+                                            const Neighborhood_options& options,
+                                            Execution execution, Stage_clock& clock);
 
 } // namespace holes3d::cli
 

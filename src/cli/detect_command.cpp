@@ -12,11 +12,13 @@
 #include "stage_display.h"
 
 #include <holes3d/core/detection.h>
+#include <holes3d/core/nearest_neighbors.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace holes3d::cli {
@@ -202,12 +204,11 @@ void run_detect_command(const Detect_arguments& arguments)
   if (arguments.estimate_normals)
     input.normals.reset();
   record.points = input.points.size();
-  clock.start("estimate", 0);
-  check_graph_size(input.points, cloud, options.neighborhood, execution);
-  clock.stop();
+  Nearest_neighbors nearest =
+      checked_nearest_neighbors(input.points, cloud, options.neighborhood, execution, clock);
 
   const Detection detection = detect_holes_in_coordinates(
-      input.points, options, input.normals ? &*input.normals : nullptr, execution, display);
+      std::move(nearest), options, input.normals ? &*input.normals : nullptr, execution, display);
   record.seconds.insert(record.seconds.end(), detection.diagnostics.seconds.begin(),
                         detection.diagnostics.seconds.end());
   // report.json gets the total up to here; the terminal output adds the writing.

@@ -43,19 +43,21 @@ double Graph_sampler::bin_end(std::size_t b) const
   return value;
 }
 
-Graph_sampler::Graph_sampler(const Point_coordinates& points, std::size_t k, double radius,
-                             Execution execution)
+Graph_sampler::Graph_sampler(const Nearest_neighbors& nearest, double radius, Execution execution)
 {
+  const Point_coordinates& points = nearest.points();
   const std::size_t n = points.size();
   const auto wanted = static_cast<std::size_t>(distance_budget / static_cast<double>(n));
   const std::size_t m = std::min(n, std::clamp<std::size_t>(wanted, 32, 512));
   scale_ = static_cast<double>(n) / static_cast<double>(m);
-  k_ = static_cast<double>(std::min(k, n - 1));
+  k_ = static_cast<double>(std::min(nearest.k(), n - 1));
   // The top bin ends at (2 radius)^2, kept finite and normal.
   const double top2 = std::clamp(4 * radius * radius, std::numeric_limits<double>::min(),
                                  std::numeric_limits<double>::max());
   const std::size_t top = global_bin(top2);
   first_bin_ = top < bin_count - 2 ? 0 : top - (bin_count - 2);
+  // Every distance below the last bin is within this of its sample.
+  const double near = std::sqrt(bin_end(bin_count - 2));
 
   // Per sample: a histogram of squared distances to every other point.
   std::vector<std::vector<std::uint32_t>> histograms(m);
@@ -64,10 +66,13 @@ Graph_sampler::Graph_sampler(const Point_coordinates& points, std::size_t k, dou
     const auto& p = points[id];
     std::vector<std::uint32_t>& histogram = histograms[s];
     histogram.assign(bin_count, 0);
-    for (std::size_t j = 0; j < n; ++j) {
+    std::vector<Point_id> within;
+    nearest.append_points_near(static_cast<Point_id>(id), near, within);
+    for (Point_id j : within) {
       const double dx = points[j][0] - p[0], dy = points[j][1] - p[1], dz = points[j][2] - p[2];
       ++histogram[bin(dx * dx + dy * dy + dz * dz)];
     }
+    histogram[bin_count - 1] += static_cast<std::uint32_t>(n - within.size());
     --histogram[bin(0)]; // the sample itself
   };
 #ifdef CGAL_LINKED_WITH_TBB

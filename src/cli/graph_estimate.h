@@ -1,9 +1,10 @@
 // Estimated sizes of the neighbourhood graph and of the Rips complex around a radius, from exact
-// distances between a few sample points and all points: computed before the real build, so that
+// distances between a few sample points and all points: computed before the graph, so that
 // a radius (or k) that would exhaust memory or run for hours is refused with a better one named.
 #ifndef HOLES3D_CLI_GRAPH_ESTIMATE_H
 #define HOLES3D_CLI_GRAPH_ESTIMATE_H
 
+#include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/types.h>
 
 #include <cmath>
@@ -28,8 +29,9 @@ class Graph_sampler
 public:
   /// m sample points spread evenly over the ids (m = n for small clouds, fewer so that the
   /// m x n distances stay near 1e8 for large ones). Their distances are binned with a ratio of
-  /// 2^(1/16) in length over 32 octaves up to 2 x `radius`.
-  Graph_sampler(const Point_coordinates& points, std::size_t k, double radius, Execution execution);
+  /// 2^(1/16) in length over 32 octaves up to 2 x `radius`; the points that near come from the
+  /// scale pass's tree, the others all fall in the last bin.
+  Graph_sampler(const Nearest_neighbors& nearest, double radius, Execution execution);
 
   /// Overestimates by at most one bin up to 2 x the constructor's radius; beyond, every point
   /// counts.

@@ -5,6 +5,7 @@
 #include "run_record.h"
 #include "stage_display.h"
 
+#include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
@@ -15,6 +16,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace holes3d::cli {
@@ -162,10 +164,11 @@ void run_topology_command(const Topology_arguments& arguments, bool write_cycles
     clock.start("read", 0);
     const Point_coordinates points = read_cloud(options.cloud);
     record.points = points.size();
-    clock.start("estimate", 0);
-    check_graph_size(points, options.cloud, options.neighborhood, execution);
+    Nearest_neighbors nearest =
+        checked_nearest_neighbors(points, options.cloud, options.neighborhood, execution, clock);
     clock.start("neighborhood", 0.05);
-    const Neighborhood neighborhood = build_neighborhood(points, options.neighborhood, execution);
+    const Neighborhood neighborhood =
+        build_neighborhood(std::move(nearest), options.neighborhood, execution);
     summary.scale = neighborhood.scale;
     summary.graph_edges = neighborhood.graph.number_of_edges();
     clock.start("rips", 0.4);

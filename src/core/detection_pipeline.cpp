@@ -18,6 +18,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace holes3d {
 
@@ -73,12 +74,10 @@ double sampling_gap_factor(const Detection_options& options, double irregularity
   return 0.9 * options.min_hole_radius_factor * irregularity;
 }
 
-} // namespace
-
-Detection detect_holes_in_coordinates(const Point_coordinates& points,
-                                      const Detection_options& options,
-                                      const Normal_vectors* normals, Execution execution,
-                                      const Progress_callback& progress)
+/// The pipeline on `points`, from their scale pass when one is given (else it runs first).
+Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
+                 const Detection_options& options, const Normal_vectors* normals,
+                 Execution execution, const Progress_callback& progress)
 {
   // Each stage: announced (and maybe cancelled), run, its results stored.
   Detection detection = checked_start(points, options, normals);
@@ -88,7 +87,9 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
 
   if (!clock.start("neighborhood", 0))
     return cancelled(detection, clock);
-  const Neighborhood neighborhood = build_neighborhood(points, options.neighborhood, execution);
+  const Neighborhood neighborhood =
+      nearest ? build_neighborhood(std::move(*nearest), options.neighborhood, execution)
+              : build_neighborhood(points, options.neighborhood, execution);
   record_scale(detection, neighborhood, points);
   const double epsilon = neighborhood.scale.epsilon;
   const double spacing = sampling_spacing(neighborhood.scale, options);
@@ -154,6 +155,23 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
       internal::detection_warnings(detection, points, neighborhood.graph, broken_chains);
   clock.stop();
   return detection;
+}
+
+} // namespace
+
+Detection detect_holes_in_coordinates(const Point_coordinates& points,
+                                      const Detection_options& options,
+                                      const Normal_vectors* normals, Execution execution,
+                                      const Progress_callback& progress)
+{
+  return detect(points, nullptr, options, normals, execution, progress);
+}
+
+Detection detect_holes_in_coordinates(Nearest_neighbors&& nearest, const Detection_options& options,
+                                      const Normal_vectors* normals, Execution execution,
+                                      const Progress_callback& progress)
+{
+  return detect(nearest.points(), &nearest, options, normals, execution, progress);
 }
 
 } // namespace holes3d

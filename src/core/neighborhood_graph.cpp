@@ -1,5 +1,7 @@
 #include <holes3d/core/neighborhood_graph.h>
 
+#include <holes3d/core/nearest_neighbors.h>
+
 #include "parallel_for.h"
 #include <holes3d/internal/vector_3.h>
 
@@ -49,15 +51,8 @@ constexpr std::size_t spacing_neighbors = 6;
 
 using internal::squared_distance;
 
-void check_options(const Point_coordinates& points, const Neighborhood_options& options)
+void check_radius(const Neighborhood_options& options)
 {
-  if (points.size() < 2)
-    throw std::invalid_argument("build_neighborhood: needs at least 2 points, got " +
-                                std::to_string(points.size()));
-  if (points.size() > std::size_t(std::numeric_limits<Point_id>::max()))
-    throw std::invalid_argument("build_neighborhood: too many points for 32-bit ids");
-  if (options.k == 0)
-    throw std::invalid_argument("build_neighborhood: k must be at least 1");
   if (!(options.epsilon >= 0) || !std::isfinite(options.epsilon))
     throw std::invalid_argument("build_neighborhood: epsilon must be finite and >= 0, got " +
                                 std::to_string(options.epsilon));
@@ -68,46 +63,69 @@ void check_options(const Point_coordinates& points, const Neighborhood_options& 
 
 } // namespace
 
-Neighborhood build_neighborhood(const Point_coordinates& points,
-                                const Neighborhood_options& options, Execution execution)
+struct Nearest_neighbors::Search
 {
-  check_options(points, options);
+  std::size_t k = 0; // min(k_, n - 1)
+  // The tree holds the points in Hilbert order: slot j holds point order[j].
+  std::vector<Point_id> order;
+  std::vector<Point_3> cgal_points;
+  Point_map point_map;
+  std::unique_ptr<Tree> tree;
+  // Per point id, its `kept` nearest others in (distance, id) order.
+  std::size_t kept = 0;
+  std::vector<Point_id> nearest;
+};
+
+Nearest_neighbors::Nearest_neighbors(const Point_coordinates& points, std::size_t k,
+                                     Execution execution)
+    : points_(&points), k_(k), search_(std::make_unique<Search>())
+{
+  if (points.size() < 2)
+    throw std::invalid_argument("build_neighborhood: needs at least 2 points, got " +
+                                std::to_string(points.size()));
+  if (points.size() > std::size_t(std::numeric_limits<Point_id>::max()))
+    throw std::invalid_argument("build_neighborhood: too many points for 32-bit ids");
+  if (k == 0)
+    throw std::invalid_argument("build_neighborhood: k must be at least 1");
+  Search& s = *search_;
   const std::size_t n = points.size();
-  const std::size_t k = std::min(options.k, n - 1);
+  s.k = std::min(k, n - 1);
 
   // The tree holds the points in Hilbert order and the queries run in that order: scans come
-  // shuffled, and neighbouring queries then touch neighbouring memory. Slot j holds point
-  // order[j]; everything stored below is indexed by point id, so the order never shows.
-  std::vector<Point_3> cgal_points;
-  cgal_points.reserve(n);
+  // shuffled, and neighbouring queries then touch neighbouring memory. Everything stored below
+  // is indexed by point id, so the order never shows.
+  s.cgal_points.reserve(n);
   for (const auto& p : points)
-    cgal_points.emplace_back(p[0], p[1], p[2]);
+    s.cgal_points.emplace_back(p[0], p[1], p[2]);
   std::vector<std::size_t> hilbert(n); // the adapter's key type
   std::iota(hilbert.begin(), hilbert.end(), std::size_t(0));
   CGAL::hilbert_sort(
       hilbert.begin(), hilbert.end(),
-      CGAL::Spatial_sort_traits_adapter_3<Kernel, Point_map>(Point_map(cgal_points.data())),
+      CGAL::Spatial_sort_traits_adapter_3<Kernel, Point_map>(Point_map(s.cgal_points.data())),
       CGAL::Hilbert_sort_middle_policy());
-  const std::vector<Point_id> order(hilbert.begin(), hilbert.end());
+  s.order.assign(hilbert.begin(), hilbert.end());
+  hilbert = {};
+  const std::vector<Point_id>& order = s.order;
   for (std::size_t j = 0; j < n; ++j)
-    cgal_points[j] = Point_3(points[order[j]][0], points[order[j]][1], points[order[j]][2]);
-  const Point_map point_map(cgal_points.data());
-  Tree tree(boost::counting_iterator<Point_id>(0),
-            boost::counting_iterator<Point_id>(static_cast<Point_id>(n)), Tree::Splitter(),
-            Traits(point_map));
-  tree.build(); // before the concurrent queries: the tree builds lazily otherwise
-  const K_neighbor_search::Distance distance(point_map);
+    s.cgal_points[j] = Point_3(points[order[j]][0], points[order[j]][1], points[order[j]][2]);
+  s.point_map = Point_map(s.cgal_points.data());
+  s.tree = std::make_unique<Tree>(boost::counting_iterator<Point_id>(0),
+                                  boost::counting_iterator<Point_id>(static_cast<Point_id>(n)),
+                                  Tree::Splitter(), Traits(s.point_map));
+  s.tree->build(); // before the concurrent queries: the tree builds lazily otherwise
+  const K_neighbor_search::Distance distance(s.point_map);
 
-  // Pass 1, one k-nearest search per point: the per-point spacing, CGAL's definition (the mean
-  // distance to the 7 nearest points, the query itself included), and the k + 1 nearest others
-  // in (distance, id) order, kept for pass 2.
-  const std::size_t kept = std::min(n - 1, std::max(k + 1, spacing_neighbors));
-  std::vector<Point_id> nearest(n * kept);
+  // One k-nearest search per point: the per-point spacing, CGAL's definition (the mean distance
+  // to the 7 nearest points, the query itself included), and the k + 1 nearest others in
+  // (distance, id) order, kept for the graph.
+  s.kept = std::min(n - 1, std::max(s.k + 1, spacing_neighbors));
+  const std::size_t kept = s.kept;
+  s.nearest.resize(n * kept);
   std::vector<double> spacing(n);
   internal::parallel_for(n, execution, [&](std::size_t j) {
     const Point_id i = order[j];
-    K_neighbor_search search(tree, cgal_points[j], static_cast<unsigned int>(kept + 1), 0, true,
-                             distance);
+    K_neighbor_search search(*s.tree, s.cgal_points[j], static_cast<unsigned int>(kept + 1), 0,
+                             true, distance);
     std::vector<std::pair<double, Point_id>> by_distance;
     bool self_seen = false;
     for (const auto& neighbor : search) {
@@ -129,52 +147,103 @@ Neighborhood build_neighborhood(const Point_coordinates& points,
       sum += std::sqrt(by_distance[r].first);
     spacing[i] = sum / static_cast<double>(used + 1);
     for (std::size_t r = 0; r < kept; ++r)
-      nearest[std::size_t(i) * kept + r] = by_distance[r].second;
+      s.nearest[std::size_t(i) * kept + r] = by_distance[r].second;
   });
   double spacing_sum = 0;
-  for (double s : spacing)
-    spacing_sum += s;
+  for (double value : spacing)
+    spacing_sum += value;
+  average_spacing_ = spacing_sum / static_cast<double>(n);
+}
 
+Nearest_neighbors::Nearest_neighbors(Nearest_neighbors&&) noexcept = default;
+Nearest_neighbors& Nearest_neighbors::operator=(Nearest_neighbors&&) noexcept = default;
+Nearest_neighbors::~Nearest_neighbors() = default;
+
+void Nearest_neighbors::append_points_near(Point_id p, double radius,
+                                           std::vector<Point_id>& out) const
+{
+  if (!search_)
+    throw std::logic_error("Nearest_neighbors: used up by build_neighborhood");
+  const Search& s = *search_;
+  const auto& c = (*points_)[p];
+  const std::size_t first = out.size();
+  // Widened a little: the tree's distances may round the other way from the caller's.
+  s.tree->search(std::back_inserter(out),
+                 Fuzzy_sphere(Point_3(c[0], c[1], c[2]), radius * (1 + 1e-9) + 1e-300, 0,
+                              Traits(s.point_map)));
+  for (std::size_t r = first; r < out.size(); ++r)
+    out[r] = s.order[out[r]];
+}
+
+Neighborhood build_neighborhood(const Point_coordinates& points,
+                                const Neighborhood_options& options, Execution execution)
+{
+  check_radius(options);
+  return build_neighborhood(Nearest_neighbors(points, options.k, execution), options, execution);
+}
+
+Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
+                                const Neighborhood_options& options, Execution execution)
+{
+  check_radius(options);
+  if (!nearest_neighbors.search_)
+    throw std::invalid_argument("build_neighborhood: the nearest neighbours were used already");
+  if (options.k != nearest_neighbors.k())
+    throw std::invalid_argument("build_neighborhood: k " + std::to_string(options.k) +
+                                ", but the nearest neighbours were found for k " +
+                                std::to_string(nearest_neighbors.k()));
+  const Point_coordinates& points = nearest_neighbors.points();
+  const std::size_t n = points.size();
   Neighborhood result;
-  result.scale.average_spacing = spacing_sum / static_cast<double>(n);
-  result.scale.k = k;
-  result.scale.epsilon =
-      options.epsilon > 0 ? options.epsilon : options.epsilon_factor * result.scale.average_spacing;
-  const double epsilon = result.scale.epsilon;
-
-  // Pass 2: N_eps(p) u N_k(p), the k nearest taken in (distance, id) order so that ties do not
-  // depend on the tree. When the k-th nearest is strictly closer than the next one and farther
-  // than epsilon, the k nearest hold the whole ball and no tie crosses the k-th place: pass 1's
-  // list is the row (the common case for k = 24). Otherwise a ball search over
-  // max(epsilon, k-th distance) gathers every candidate. Search radii are widened a little;
-  // membership is decided on our own squared distances.
   std::vector<std::vector<Point_id>> rows(n);
-  const double epsilon2 = epsilon * epsilon;
-  internal::parallel_for(n, execution, [&](std::size_t j) {
-    const Point_id i = order[j];
-    const Point_id* list = nearest.data() + std::size_t(i) * kept;
-    const auto d2 = [&](std::size_t r) { return squared_distance(points[i], points[list[r]]); };
-    std::vector<Point_id>& row = rows[i];
-    if (kept > k && d2(k - 1) > epsilon2 && d2(k - 1) < d2(k)) {
-      row.assign(list, list + k);
-    } else {
-      const double kth = std::sqrt(d2(k - 1));
-      std::vector<Point_id> candidates;
-      tree.search(std::back_inserter(candidates),
-                  Fuzzy_sphere(cgal_points[j], std::max(epsilon, kth) * (1 + 1e-9) + 1e-300, 0,
-                               Traits(point_map)));
-      std::vector<std::pair<double, Point_id>> by_distance;
-      for (Point_id slot : candidates)
-        if (order[slot] != i)
-          by_distance.emplace_back(squared_distance(points[i], points[order[slot]]), order[slot]);
-      std::sort(by_distance.begin(), by_distance.end());
-      for (std::size_t r = 0; r < by_distance.size(); ++r)
-        if (r < k || by_distance[r].first <= epsilon2)
-          row.push_back(by_distance[r].second);
-    }
-    std::sort(row.begin(), row.end());
-  });
-  nearest = {};
+  { // The tree and the nearest lists are freed before the graph is assembled.
+    const std::unique_ptr<Nearest_neighbors::Search> used_up = std::move(nearest_neighbors.search_);
+    const Nearest_neighbors::Search& s = *used_up;
+    const std::vector<Point_id>& order = s.order;
+    const std::vector<Point_3>& cgal_points = s.cgal_points;
+    const Tree& tree = *s.tree;
+    const Point_map point_map = s.point_map;
+    const std::size_t k = s.k;
+    const std::size_t kept = s.kept;
+    result.scale.average_spacing = nearest_neighbors.average_spacing();
+    result.scale.k = k;
+    result.scale.epsilon = options.epsilon > 0
+                               ? options.epsilon
+                               : options.epsilon_factor * result.scale.average_spacing;
+    const double epsilon = result.scale.epsilon;
+
+    // N_eps(p) u N_k(p), the k nearest taken in (distance, id) order so that ties do not depend on
+    // the tree. When the k-th nearest is strictly closer than the next one and farther than
+    // epsilon, the k nearest hold the whole ball and no tie crosses the k-th place: the scale
+    // pass's list is the row (the common case for k = 24). Otherwise a ball search over
+    // max(epsilon, k-th distance) gathers every candidate. Search radii are widened a little;
+    // membership is decided on our own squared distances.
+    const double epsilon2 = epsilon * epsilon;
+    internal::parallel_for(n, execution, [&](std::size_t j) {
+      const Point_id i = order[j];
+      const Point_id* list = s.nearest.data() + std::size_t(i) * kept;
+      const auto d2 = [&](std::size_t r) { return squared_distance(points[i], points[list[r]]); };
+      std::vector<Point_id>& row = rows[i];
+      if (kept > k && d2(k - 1) > epsilon2 && d2(k - 1) < d2(k)) {
+        row.assign(list, list + k);
+      } else {
+        const double kth = std::sqrt(d2(k - 1));
+        std::vector<Point_id> candidates;
+        tree.search(std::back_inserter(candidates),
+                    Fuzzy_sphere(cgal_points[j], std::max(epsilon, kth) * (1 + 1e-9) + 1e-300, 0,
+                                 Traits(point_map)));
+        std::vector<std::pair<double, Point_id>> by_distance;
+        for (Point_id slot : candidates)
+          if (order[slot] != i)
+            by_distance.emplace_back(squared_distance(points[i], points[order[slot]]), order[slot]);
+        std::sort(by_distance.begin(), by_distance.end());
+        for (std::size_t r = 0; r < by_distance.size(); ++r)
+          if (r < k || by_distance[r].first <= epsilon2)
+            row.push_back(by_distance[r].second);
+      }
+      std::sort(row.begin(), row.end());
+    });
+  }
 
   // Symmetrise: q in row p or p in row q. Count, then fill, then sort and deduplicate each row.
   std::vector<std::size_t> degree(n, 0);

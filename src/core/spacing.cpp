@@ -6,8 +6,6 @@
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/compute_average_spacing.h>
-#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <cmath>
@@ -36,15 +34,6 @@ std::vector<Point_3> to_cgal_points(const Point_coordinates& points, const char*
 }
 
 } // namespace
-
-double average_spacing(const Point_coordinates& points, Execution execution)
-{
-  const std::vector<Point_3> cgal_points = to_cgal_points(points, "average_spacing");
-  constexpr unsigned int neighbors = 6;
-  if (execution == Execution::parallel)
-    return CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(cgal_points, neighbors);
-  return CGAL::compute_average_spacing<CGAL::Sequential_tag>(cgal_points, neighbors);
-}
 
 double median_nearest_neighbor_spacing(const Point_coordinates& points)
 {

@@ -7,6 +7,7 @@
 #include <holes3d/core/detection_options.h>
 #include <holes3d/core/hole_classification.h>
 #include <holes3d/core/loop_metrics.h>
+#include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/normals.h>
 #include <holes3d/core/stage_clock.h>
@@ -128,6 +129,14 @@ std::size_t count_holes(const Detection& detection);
 /// \throws std::invalid_argument for bad options or inputs (fewer than 2 points, a normal that
 ///         is zero or not finite, the wrong number of normals).
 Detection detect_holes_in_coordinates(const Point_coordinates& points,
+                                      const Detection_options& options = {},
+                                      const Normal_vectors* normals = nullptr,
+                                      Execution execution = Execution::sequential,
+                                      const Progress_callback& progress = {});
+
+/// The same from the scale pass of the points (nearest.points()), found for
+/// options.neighborhood.k: its tree and searches make the graph (and are used up).
+Detection detect_holes_in_coordinates(Nearest_neighbors&& nearest,
                                       const Detection_options& options = {},
                                       const Normal_vectors* normals = nullptr,
                                       Execution execution = Execution::sequential,

@@ -7,13 +7,6 @@
 
 namespace holes3d {
 
-/// The mean over points of the mean distance to the 6 nearest other points, the point itself
-/// counted as a seventh at distance 0: CGAL::compute_average_spacing's definition, and the
-/// `average_spacing` of build_neighborhood. ALGORITHMS.md section 0 derives epsilon from it.
-/// \throws std::invalid_argument if there are fewer than 2 points.
-double average_spacing(const Point_coordinates& points,
-                       Execution execution = Execution::sequential);
-
 /// The median over points of the distance to the nearest other point (0 with duplicates): the
 /// scorer's spacing (its tolerance is 2 x this).
 /// \throws std::invalid_argument if there are fewer than 2 points.
