@@ -9,6 +9,7 @@
 #include <holes3d/tools/reference_mesh.h>
 
 #include <iostream>
+#include <utility>
 
 namespace holes3d::cli {
 
@@ -41,10 +42,12 @@ void evaluate_ground_truth_file(const Evaluate_options& options)
 void evaluate_reference_mesh(const Evaluate_options& options)
 {
   const Reference_scene scene = read_reference_scene(options.reference, options.samples);
-  check_graph_size(scene.points, options.reference, options.detection.neighborhood,
-                   Execution::parallel);
-  const Detection detection =
-      detect_holes_in_coordinates(scene.points, options.detection, nullptr, Execution::parallel);
+  Stage_seconds untimed;
+  Stage_clock clock(untimed);
+  Nearest_neighbors nearest = checked_nearest_neighbors(
+      scene.points, options.reference, options.detection.neighborhood, Execution::parallel, clock);
+  const Detection detection = detect_holes_in_coordinates(std::move(nearest), options.detection,
+                                                          nullptr, Execution::parallel);
   std::vector<Scored_loop> loops;
   for (const Detected_loop& loop : detection.loops)
     loops.push_back({loop.type, loop.boundary().vertices});
