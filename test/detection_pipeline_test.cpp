@@ -1,6 +1,7 @@
 // The detection pipeline (ALGORITHMS.md sections 0-6) on a plane with holes: every hole and the
 // outer border as closed loops on their rims, by each method; its bookkeeping; determinism.
 #include <holes3d/core/detection.h>
+#include <holes3d/core/option_choices.h>
 
 #include "support/clouds.h"
 #include "support/loop_geometry.h"
@@ -514,4 +515,30 @@ TEST_CASE("detect_holes_in_coordinates: combined keeps the small holes the topol
     }
   }
   CHECK(seen_by_topology >= 12);
+}
+
+TEST_CASE("option choices: each option's table names every value once, its default first",
+          "[options]")
+{
+  const auto check = [](const auto& choices, auto default_value) {
+    REQUIRE(choices.front().value == default_value);
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+      CHECK(holes3d::choice_value<decltype(default_value)>(choices[i].name) == choices[i].value);
+      CHECK(std::string(holes3d::choice_name(choices[i].value)) == choices[i].name);
+      for (std::size_t j = 0; j < i; ++j)
+        CHECK(choices[i].value != choices[j].value);
+    }
+    CHECK_FALSE(holes3d::choice_value<decltype(default_value)>("no such choice"));
+  };
+  const holes3d::Detection_options defaults;
+  using holes3d::Option_choices;
+  check(Option_choices<holes3d::Detection_method>::all, defaults.method);
+  check(Option_choices<holes3d::Boundary_kind>::all, defaults.boundary);
+  check(Option_choices<holes3d::Surface_rule>::all, defaults.hole_classification.surface_rule);
+  check(Option_choices<holes3d::Hole_plane>::all, defaults.hole_plane);
+  check(Option_choices<holes3d::Patch_rule>::all, defaults.patch_rule);
+  check(Option_choices<holes3d::Chain_rule>::all, defaults.chain_rule);
+  check(Option_choices<holes3d::Reduction>::all, defaults.reduction);
+  check(Option_choices<holes3d::Shape_kernel_width>::all, defaults.criteria.shape_kernel_width);
+  CHECK(holes3d::choice_names<holes3d::Hole_plane>("|") == "sight|opening|boundary");
 }

@@ -24,7 +24,7 @@ struct Option_choice
   const char* name;
 };
 
-/// `Option_choices<Enum>::all` lists every value of `Enum`, in the order the help lists them.
+/// `Option_choices<Enum>::all` lists every value of `Enum`, the default first (the help's order).
 template <class Enum>
 struct Option_choices;
 
@@ -78,7 +78,7 @@ struct Option_choices<Patch_rule>
 {
   /// Every choice.
   static constexpr std::array<Option_choice<Patch_rule>, 2> all = {
-      {{Patch_rule::projection, "projection"}, {Patch_rule::facing, "facing"}}};
+      {{Patch_rule::facing, "facing"}, {Patch_rule::projection, "projection"}}};
 };
 
 /// The choices of Chain_rule.
@@ -105,8 +105,8 @@ struct Option_choices<Shape_kernel_width>
 {
   /// Every choice.
   static constexpr std::array<Option_choice<Shape_kernel_width>, 2> all = {
-      {{Shape_kernel_width::squared_norm, "squared_norm"},
-       {Shape_kernel_width::plain_norm, "plain_norm"}}};
+      {{Shape_kernel_width::plain_norm, "plain_norm"},
+       {Shape_kernel_width::squared_norm, "squared_norm"}}};
 };
 
 /// The name of `value` ("?" for a value outside the enum's list).
