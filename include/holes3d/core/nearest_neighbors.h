@@ -15,6 +15,8 @@ namespace holes3d {
 struct Neighborhood;
 struct Neighborhood_options;
 
+/// The scale pass over a cloud: its kd-tree, every point's nearest neighbours and the average
+/// spacing, which the neighbourhood graph then uses up (build_neighborhood(Nearest_neighbors&&)).
 class Nearest_neighbors
 {
 public:
@@ -23,10 +25,13 @@ public:
   /// \throws std::invalid_argument if k == 0 or there are fewer than 2 points.
   Nearest_neighbors(const Point_coordinates& points, std::size_t k,
                     Execution execution = Execution::sequential);
+  /// Takes over the other's tree and lists.
   Nearest_neighbors(Nearest_neighbors&&) noexcept;
+  /// Takes over the other's tree and lists.
   Nearest_neighbors& operator=(Nearest_neighbors&&) noexcept;
   ~Nearest_neighbors();
 
+  /// The cloud searched.
   const Point_coordinates& points() const { return *points_; }
   /// The k asked for (the rows of the graph hold min(k, n - 1)).
   std::size_t k() const { return k_; }
