@@ -273,9 +273,13 @@ TEST_CASE("detect_holes_in_coordinates: which boundary is reported", "[loops]")
 {
   const Detection tightest = detect(Detection_method::combined);
   const std::vector<std::size_t> matched = match(tightest, true);
-  // The default: the shortest closed boundary whose vertices are (90 %) boundary points.
+  // The default: the shortest closed boundary whose vertices are (90 %) boundary points and
+  // whose steps are at most epsilon (it skips no rim point); only when there is none, the
+  // shortest with longer steps.
+  const double epsilon = tightest.diagnostics.scale.epsilon;
+  std::size_t long_steps_passed_over = 0;
   for (const Detected_loop& hole : tightest.loops) {
-    const double length = hole.boundary().metrics.length;
+    const Loop_metrics& reported = hole.boundary().metrics;
     for (Boundary_kind kind :
          {Boundary_kind::minimal, Boundary_kind::search, Boundary_kind::constricted}) {
       const Loop_boundary* b = get(hole, kind);
@@ -284,10 +288,21 @@ TEST_CASE("detect_holes_in_coordinates: which boundary is reported", "[loops]")
       std::size_t on = 0;
       for (Point_id p : b->vertices)
         on += tightest.per_point.candidates.is_candidate[p];
-      if (10 * on >= 9 * b->vertices.size())
-        CHECK(length <= b->metrics.length);
+      if (10 * on < 9 * b->vertices.size())
+        continue;
+      if (b->metrics.longest_step <= epsilon) {
+        CHECK(reported.longest_step <= epsilon);
+        if (reported.longest_step <= epsilon)
+          CHECK(reported.length <= b->metrics.length);
+      } else if (reported.longest_step > epsilon) {
+        CHECK(reported.length <= b->metrics.length);
+      } else {
+        long_steps_passed_over += b->metrics.length < reported.length;
+      }
     }
   }
+  // The constricted cycles' max-angle shortcuts are longer than epsilon on this cloud.
+  CHECK(long_steps_passed_over > 0);
   for (Boundary_kind kind :
        {Boundary_kind::minimal, Boundary_kind::search, Boundary_kind::constricted}) {
     CAPTURE(to_string(kind));

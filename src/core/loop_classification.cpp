@@ -23,27 +23,29 @@ const Loop_boundary* boundary_of(const Detected_loop& loop, Boundary_kind kind)
 }
 
 /// See classify_loops. The minimal cycle keeps every epsilon-step of the rim; the constricted
-/// one jumps along the long max-angle shortcuts.
+/// one jumps along the long max-angle shortcuts, past rim points a boundary should visit.
 Boundary_kind choose(const Detected_loop& loop, Boundary_kind kind,
-                     const Boundary_candidates& candidates)
+                     const Boundary_candidates& candidates, double max_step)
 {
   if (kind != Boundary_kind::tightest && boundary_of(loop, kind))
     return kind;
-  std::optional<Boundary_kind> best;
-  double best_length = std::numeric_limits<double>::infinity();
-  for (Boundary_kind k :
-       {Boundary_kind::search, Boundary_kind::constricted, Boundary_kind::minimal}) {
-    const Loop_boundary* boundary = boundary_of(loop, k);
-    if (!boundary || !boundary->metrics.closed)
-      continue;
-    const std::size_t on_rim = count_candidates(boundary->vertices, candidates);
-    if (10 * on_rim >= 9 * boundary->vertices.size() && boundary->metrics.length < best_length) {
-      best = k;
-      best_length = boundary->metrics.length;
+  for (const double step_limit : {max_step, std::numeric_limits<double>::infinity()}) {
+    std::optional<Boundary_kind> best;
+    double best_length = std::numeric_limits<double>::infinity();
+    for (Boundary_kind k :
+         {Boundary_kind::search, Boundary_kind::constricted, Boundary_kind::minimal}) {
+      const Loop_boundary* boundary = boundary_of(loop, k);
+      if (!boundary || !boundary->metrics.closed || boundary->metrics.longest_step > step_limit)
+        continue;
+      const std::size_t on_rim = count_candidates(boundary->vertices, candidates);
+      if (10 * on_rim >= 9 * boundary->vertices.size() && boundary->metrics.length < best_length) {
+        best = k;
+        best_length = boundary->metrics.length;
+      }
     }
+    if (best)
+      return *best;
   }
-  if (best)
-    return *best;
   const Boundary_kind fallback[] = {Boundary_kind::search, Boundary_kind::minimal,
                                     Boundary_kind::constricted};
   for (Boundary_kind k : fallback)
@@ -74,11 +76,11 @@ const std::vector<Point_id>* opening_of(const Detected_loop& loop, const Point_c
 void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& points,
                     const Neighborhood_graph& graph, const Normal_vectors& normals,
                     const Boundary_candidates& candidates, const Detection_options& options,
-                    double axis_margin)
+                    double axis_margin, double max_step)
 {
   Point_marks marks(points.size());
   for (Detected_loop& loop : loops) {
-    loop.chosen = choose(loop, options.boundary, candidates);
+    loop.chosen = choose(loop, options.boundary, candidates, max_step);
     const std::vector<Point_id>& boundary = loop.boundary().vertices;
     const std::optional<Vector_3> sight =
         options.hole_plane == Hole_plane::sight
