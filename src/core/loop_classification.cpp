@@ -29,13 +29,17 @@ Boundary_kind choose(const Detected_loop& loop, Boundary_kind kind,
 {
   if (kind != Boundary_kind::tightest && boundary_of(loop, kind))
     return kind;
-  for (const double step_limit : {max_step, std::numeric_limits<double>::infinity()}) {
+  // Passes from the strictest: closed with every step at most max_step, closed, any.
+  constexpr double unbounded = std::numeric_limits<double>::infinity();
+  for (const auto& [step_limit, must_close] :
+       {std::pair{max_step, true}, std::pair{unbounded, true}, std::pair{unbounded, false}}) {
     std::optional<Boundary_kind> best;
-    double best_length = std::numeric_limits<double>::infinity();
+    double best_length = unbounded;
     for (Boundary_kind k :
          {Boundary_kind::search, Boundary_kind::constricted, Boundary_kind::minimal}) {
       const Loop_boundary* boundary = boundary_of(loop, k);
-      if (!boundary || !boundary->metrics.closed || boundary->metrics.longest_step > step_limit)
+      if (!boundary || (must_close && !boundary->metrics.closed) ||
+          boundary->metrics.longest_step > step_limit)
         continue;
       const std::size_t on_rim = count_candidates(boundary->vertices, candidates);
       if (10 * on_rim >= 9 * boundary->vertices.size() && boundary->metrics.length < best_length) {

@@ -12,8 +12,10 @@ namespace holes3d::internal {
 /// Sets each loop's `chosen` boundary (Detection_options::boundary; `tightest`: the shortest
 /// closed boundary with at least 90 % of its vertices candidates and no step longer than
 /// `max_step` (the complex's epsilon: a longer step passes over rim points), else the shortest
-/// such boundary with longer steps, else the first closed one of search, minimal and
-/// constricted, else the first it has), its classification and, unless it
+/// such boundary with longer steps, else the shortest such boundary not closed (a rim loop with
+/// one long step is the hole's border; a closed cycle through data is not), else the first
+/// closed one of search, minimal and constricted, else the first it has), its classification
+/// and, unless it
 /// is an outer border, its type: physical for a rimless hole (surrounded by surface by
 /// definition), else the classification's. `axis_margin` bounds how far an opening may stray
 /// from the boundary's axis (Hole_plane::opening); `graph` gives the surface around a loop
