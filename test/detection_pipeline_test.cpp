@@ -274,12 +274,12 @@ TEST_CASE("detect_holes_in_coordinates: which boundary is reported", "[loops]")
   const Detection tightest = detect(Detection_method::combined);
   const std::vector<std::size_t> matched = match(tightest, true);
   // The default: the shortest closed boundary whose vertices are (90 %) boundary points and
-  // whose steps are at most epsilon (it skips no rim point); only when there is none, the
-  // shortest with longer steps.
-  const double epsilon = tightest.diagnostics.scale.epsilon;
-  std::size_t long_steps_passed_over = 0;
+  // that has at least half the vertices of the fullest such boundary (a coarser one cuts
+  // across the rim); only when there is none, the shortest of them.
+  std::size_t coarse_passed_over = 0;
   for (const Detected_loop& hole : tightest.loops) {
-    const Loop_metrics& reported = hole.boundary().metrics;
+    std::vector<const Loop_boundary*> on_rim;
+    std::size_t most_vertices = 0;
     for (Boundary_kind kind :
          {Boundary_kind::minimal, Boundary_kind::search, Boundary_kind::constricted}) {
       const Loop_boundary* b = get(hole, kind);
@@ -288,21 +288,23 @@ TEST_CASE("detect_holes_in_coordinates: which boundary is reported", "[loops]")
       std::size_t on = 0;
       for (Point_id p : b->vertices)
         on += tightest.per_point.candidates.is_candidate[p];
-      if (10 * on < 9 * b->vertices.size())
-        continue;
-      if (b->metrics.longest_step <= epsilon) {
-        CHECK(reported.longest_step <= epsilon);
-        if (reported.longest_step <= epsilon)
-          CHECK(reported.length <= b->metrics.length);
-      } else if (reported.longest_step > epsilon) {
-        CHECK(reported.length <= b->metrics.length);
-      } else {
-        long_steps_passed_over += b->metrics.length < reported.length;
+      if (10 * on >= 9 * b->vertices.size()) {
+        on_rim.push_back(b);
+        most_vertices = std::max(most_vertices, b->vertices.size());
       }
     }
+    const Loop_metrics& reported = hole.boundary().metrics;
+    if (!on_rim.empty())
+      CHECK(2 * hole.boundary().vertices.size() >= most_vertices);
+    for (const Loop_boundary* b : on_rim) {
+      if (2 * b->vertices.size() >= most_vertices)
+        CHECK(reported.length <= b->metrics.length);
+      else
+        coarse_passed_over += b->metrics.length < reported.length;
+    }
   }
-  // The constricted cycles' max-angle shortcuts are longer than epsilon on this cloud.
-  CHECK(long_steps_passed_over > 0);
+  // The constriction of the smallest hole cuts across its rim on this cloud.
+  CHECK(coarse_passed_over > 0);
   for (Boundary_kind kind :
        {Boundary_kind::minimal, Boundary_kind::search, Boundary_kind::constricted}) {
     CAPTURE(to_string(kind));

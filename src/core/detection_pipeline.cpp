@@ -146,7 +146,7 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
     return cancelled(detection, clock);
   judge.judge_sole_borders(detection.loops);
   internal::classify_loops(detection.loops, points, neighborhood.graph, per_point.normals,
-                           per_point.candidates, options, judge.axis_margin(), epsilon);
+                           per_point.candidates, options, judge.axis_margin());
   internal::order_loops(detection.loops);
   per_point.loop_of_point = internal::loop_of_each_point(detection.loops, points.size());
   per_point.boundary_points =

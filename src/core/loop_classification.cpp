@@ -4,6 +4,7 @@
 
 #include "hole_axis.h"
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 
@@ -22,30 +23,39 @@ const Loop_boundary* boundary_of(const Detected_loop& loop, Boundary_kind kind)
   return boundary && *boundary ? &**boundary : nullptr;
 }
 
+/// Whether at least 90 % of the boundary's vertices are candidates: it runs on the rim.
+bool on_rim(const Loop_boundary& boundary, const Boundary_candidates& candidates)
+{
+  return 10 * count_candidates(boundary.vertices, candidates) >= 9 * boundary.vertices.size();
+}
+
 /// See classify_loops. The minimal cycle keeps every epsilon-step of the rim; the constricted
-/// one jumps along the long max-angle shortcuts, past rim points a boundary should visit.
+/// one jumps along the long max-angle shortcuts, across a small hole's rim.
 Boundary_kind choose(const Detected_loop& loop, Boundary_kind kind,
-                     const Boundary_candidates& candidates, double max_step)
+                     const Boundary_candidates& candidates)
 {
   if (kind != Boundary_kind::tightest && boundary_of(loop, kind))
     return kind;
-  // Passes from the strictest: closed with every step at most max_step, closed, any.
-  constexpr double unbounded = std::numeric_limits<double>::infinity();
-  for (const auto& [step_limit, must_close] :
-       {std::pair{max_step, true}, std::pair{unbounded, true}, std::pair{unbounded, false}}) {
+  constexpr Boundary_kind kinds[] = {Boundary_kind::search, Boundary_kind::constricted,
+                                     Boundary_kind::minimal};
+  std::size_t most_vertices = 0;
+  for (Boundary_kind k : kinds) {
+    const Loop_boundary* boundary = boundary_of(loop, k);
+    if (boundary && boundary->metrics.closed && on_rim(*boundary, candidates))
+      most_vertices = std::max(most_vertices, boundary->vertices.size());
+  }
+  // Passes from the strictest: closed and not coarse, closed, any.
+  for (int pass = 0; pass < 3; ++pass) {
     std::optional<Boundary_kind> best;
-    double best_length = unbounded;
-    for (Boundary_kind k :
-         {Boundary_kind::search, Boundary_kind::constricted, Boundary_kind::minimal}) {
+    double best_length = std::numeric_limits<double>::infinity();
+    for (Boundary_kind k : kinds) {
       const Loop_boundary* boundary = boundary_of(loop, k);
-      if (!boundary || (must_close && !boundary->metrics.closed) ||
-          boundary->metrics.longest_step > step_limit)
+      if (!boundary || (pass < 2 && !boundary->metrics.closed) ||
+          (pass == 0 && 2 * boundary->vertices.size() < most_vertices) ||
+          !on_rim(*boundary, candidates) || boundary->metrics.length >= best_length)
         continue;
-      const std::size_t on_rim = count_candidates(boundary->vertices, candidates);
-      if (10 * on_rim >= 9 * boundary->vertices.size() && boundary->metrics.length < best_length) {
-        best = k;
-        best_length = boundary->metrics.length;
-      }
+      best = k;
+      best_length = boundary->metrics.length;
     }
     if (best)
       return *best;
@@ -80,11 +90,11 @@ const std::vector<Point_id>* opening_of(const Detected_loop& loop, const Point_c
 void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& points,
                     const Neighborhood_graph& graph, const Normal_vectors& normals,
                     const Boundary_candidates& candidates, const Detection_options& options,
-                    double axis_margin, double max_step)
+                    double axis_margin)
 {
   Point_marks marks(points.size());
   for (Detected_loop& loop : loops) {
-    loop.chosen = choose(loop, options.boundary, candidates, max_step);
+    loop.chosen = choose(loop, options.boundary, candidates);
     const std::vector<Point_id>& boundary = loop.boundary().vertices;
     const std::optional<Vector_3> sight =
         options.hole_plane == Hole_plane::sight

@@ -10,20 +10,20 @@
 namespace holes3d::internal {
 
 /// Sets each loop's `chosen` boundary (Detection_options::boundary; `tightest`: the shortest
-/// closed boundary with at least 90 % of its vertices candidates and no step longer than
-/// `max_step` (the complex's epsilon: a longer step passes over rim points), else the shortest
-/// such boundary with longer steps, else the shortest such boundary not closed (a rim loop with
-/// one long step is the hole's border; a closed cycle through data is not), else the first
-/// closed one of search, minimal and constricted, else the first it has), its classification
-/// and, unless it
-/// is an outer border, its type: physical for a rimless hole (surrounded by surface by
-/// definition), else the classification's. `axis_margin` bounds how far an opening may stray
+/// closed boundary with at least 90 % of its vertices candidates and at least half as many
+/// vertices as the fullest such boundary (a coarser one cuts across rim points: the
+/// constriction's shortcuts make a small hole a triangle), else the shortest such boundary,
+/// else the shortest such boundary not closed (a rim loop with one long step is the hole's
+/// border; a closed cycle through data is not), else the first closed one of search, minimal and
+/// constricted, else the first it has), its classification and, unless it is an outer border,
+/// its type: physical for a rimless hole (surrounded by surface by definition), else the
+/// classification's. `axis_margin` bounds how far an opening may stray
 /// from the boundary's axis (Hole_plane::opening); `graph` gives the surface around a loop
 /// (Hole_plane::sight).
 void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& points,
                     const Neighborhood_graph& graph, const Normal_vectors& normals,
                     const Boundary_candidates& candidates, const Detection_options& options,
-                    double axis_margin, double max_step);
+                    double axis_margin);
 
 } // namespace holes3d::internal
 

@@ -24,8 +24,8 @@ enum class Detection_method {
 
 /// The three boundaries of a hole (thesis chapter 3), and the default choice among them.
 enum class Boundary_kind {
-  /// The tightest closed loop on the rim among those the hole has, preferring loops whose steps
-  /// are no longer than epsilon (a longer step passes over rim points).
+  /// The tightest closed loop on the rim among those the hole has, passing over loops with
+  /// less than half the vertices of the fullest (they cut across the rim).
   tightest,
   minimal,
   search,
