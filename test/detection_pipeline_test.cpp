@@ -3,6 +3,8 @@
 #include <holes3d/core/detection.h>
 #include <holes3d/core/option_choices.h>
 
+#include <holes3d/tools/synthetic_scenes.h>
+
 #include "support/clouds.h"
 #include "support/loop_geometry.h"
 
@@ -11,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <set>
@@ -158,6 +161,25 @@ void check_bookkeeping(const Detection& detection, const Point_coordinates& poin
                                                  (a[2] - b[2]) * (a[2] - b[2])) <= reach;
                               })))
       expected.push_back(q);
+  // On structured sampling, and the candidates linked to those through candidates within
+  // epsilon.
+  if (detection.diagnostics.sampling_irregularity <
+      detection.options.structured_sampling_irregularity) {
+    std::vector<char> reported(n, 0);
+    for (Point_id q : expected)
+      reported[q] = 1;
+    const double epsilon = detection.diagnostics.scale.epsilon;
+    for (std::size_t head = 0; head < expected.size(); ++head)
+      for (Point_id q = 0; q < n; ++q) {
+        const auto &a = points[expected[head]], &b = points[q];
+        if (!reported[q] && detection.per_point.candidates.is_candidate[q] &&
+            std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) <= epsilon) {
+          reported[q] = 1;
+          expected.push_back(q);
+        }
+      }
+    std::sort(expected.begin(), expected.end());
+  }
   CHECK(detection.per_point.boundary_points == expected);
   // loop_of_point: the first hole whose reported loop holds the point, else -1.
   REQUIRE(detection.per_point.loop_of_point.size() == n);
@@ -558,4 +580,62 @@ TEST_CASE("option choices: each option's table names every value once, its defau
   check(Option_choices<holes3d::Reduction>::all, defaults.reduction);
   check(Option_choices<holes3d::Shape_kernel_width>::all, defaults.criteria.shape_kernel_width);
   CHECK(holes3d::choice_names<holes3d::Hole_plane>("|") == "sight|opening|boundary");
+}
+
+TEST_CASE("detect_holes_in_coordinates: on structured sampling, candidates linked to the "
+          "boundary are boundary points",
+          "[loops]")
+{
+  const auto detect_linking = [](const Point_coordinates& points, double irregularity) {
+    Detection_options options;
+    options.structured_sampling_irregularity = irregularity;
+    return detect_holes_in_coordinates(points, options);
+  };
+  // A drilled plate scanned in noisy scan lines: structured, its rim bands wider than the
+  // loops' band on the grazing side.
+  tools::Scene_options scene_options;
+  scene_options.sampling = tools::Scene_sampling::scanlines;
+  scene_options.noise = 0.05;
+  const tools::Scene scene =
+      tools::generate_scene(tools::Scene_kind::plate_drilled_scan, scene_options);
+  const Point_coordinates& points = scene.points;
+  const Detection linked =
+      detect_linking(points, Detection_options().structured_sampling_irregularity);
+  REQUIRE(linked.diagnostics.sampling_irregularity < 0.25);
+  const std::vector<Point_id>& with = linked.per_point.boundary_points;
+  const std::vector<Point_id> without = detect_linking(points, 0).per_point.boundary_points;
+  REQUIRE(std::includes(with.begin(), with.end(), without.begin(), without.end()));
+  std::vector<Point_id> added;
+  std::set_difference(with.begin(), with.end(), without.begin(), without.end(),
+                      std::back_inserter(added));
+  CHECK(!added.empty());
+  // The added points are by the rims (within 4 spacings of a rim point), not interior noise.
+  const double scene_spacing = linked.diagnostics.scale.average_spacing;
+  std::size_t near_rim = 0;
+  for (Point_id p : added)
+    for (std::size_t q = 0; q < points.size(); ++q)
+      if (scene.boundary_labels[q] >= 0 &&
+          std::hypot(points[p][0] - points[q][0], points[p][1] - points[q][1],
+                     points[p][2] - points[q][2]) <= 4 * scene_spacing) {
+        ++near_rim;
+        break;
+      }
+  CHECK(near_rim == added.size());
+  // Closed under candidate links within epsilon.
+  const double epsilon = linked.diagnostics.scale.epsilon;
+  const std::set<Point_id> reported(with.begin(), with.end());
+  std::size_t open_links = 0;
+  for (std::size_t p = 0; p < points.size(); ++p)
+    if (linked.per_point.candidates.is_candidate[p] && !reported.count(Point_id(p)))
+      for (Point_id q : reported)
+        open_links += std::hypot(points[p][0] - points[q][0], points[p][1] - points[q][1],
+                                 points[p][2] - points[q][2]) <= epsilon;
+  CHECK(open_links == 0);
+  // Jittered by half a spacing a grid is irregular: the default leaves it off.
+  const std::vector<test::Disc> holes = {{9, 9, 2.5}, {26, 10, 3}};
+  const Point_coordinates irregular = test::plane_with_holes(side, spacing, holes, 1, 0.5);
+  const Detection by_default = detect_holes_in_coordinates(irregular, Detection_options());
+  CHECK(by_default.diagnostics.sampling_irregularity > 0.25);
+  CHECK(by_default.per_point.boundary_points ==
+        detect_linking(irregular, 0).per_point.boundary_points);
 }

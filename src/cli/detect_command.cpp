@@ -112,6 +112,14 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
                        format(defaults.notch_fraction) + ")")
       ->type_name("F");
   detect
+      ->add_option("--structured-irregularity", arguments.structured_irregularity,
+                   "Below this sampling irregularity (range scans about 0.18, uniform random "
+                   "0.5) every candidate linked to the reported boundary through candidates is "
+                   "a boundary point too (a scan border or small hole that closes no loop); 0 "
+                   "turns it off (default: " +
+                       format(defaults.structured_sampling_irregularity) + ")")
+      ->type_name("X");
+  detect
       ->add_option("--svg", arguments.svg,
                    "Also write a picture of the result: the cloud seen along its smallest "
                    "principal axis, the loops coloured by type, a legend (written atomically)")
@@ -149,6 +157,9 @@ void run_detect_command(const Detect_arguments& arguments)
     options.chain_rule = parse_option_choice<Chain_rule>("--chain-rule", arguments.chain_rule);
   if (!arguments.notch_fraction.empty())
     options.notch_fraction = parse_fraction("--notch-fraction", arguments.notch_fraction);
+  if (!arguments.structured_irregularity.empty())
+    options.structured_sampling_irregularity =
+        parse_fraction("--structured-irregularity", arguments.structured_irregularity);
   if (!arguments.patch_rule.empty())
     options.patch_rule = parse_option_choice<Patch_rule>("--patch-rule", arguments.patch_rule);
 

@@ -26,11 +26,10 @@ std::vector<std::int32_t> loop_of_each_point(const std::vector<Detected_loop>& l
   return loop_of_point;
 }
 
-std::vector<Point_id>
-reported_boundary_points(const std::vector<Detected_loop>& loops,
-                         const std::vector<std::vector<Point_id>>& open_chains,
-                         const Point_coordinates& points, const Neighborhood_graph& graph,
-                         const Boundary_candidates& candidates, double spacing)
+std::vector<Point_id> reported_boundary_points(
+    const std::vector<Detected_loop>& loops, const std::vector<std::vector<Point_id>>& open_chains,
+    const Point_coordinates& points, const Neighborhood_graph& graph,
+    const Boundary_candidates& candidates, double spacing, double candidate_link)
 {
   const std::size_t n = points.size();
   std::vector<char> on_loop(n, 0);
@@ -51,6 +50,19 @@ reported_boundary_points(const std::vector<Detected_loop>& loops,
       for (Point_id q : graph.neighbors(static_cast<Point_id>(p)))
         if (candidates.is_candidate[q] && distance(points[p], points[q]) <= 2 * spacing)
           band[q] = 1;
+  if (candidate_link > 0) {
+    std::vector<Point_id> queue;
+    for (std::size_t p = 0; p < n; ++p)
+      if (band[p])
+        queue.push_back(static_cast<Point_id>(p));
+    for (std::size_t head = 0; head < queue.size(); ++head)
+      for (Point_id q : graph.neighbors(queue[head]))
+        if (!band[q] && candidates.is_candidate[q] &&
+            distance(points[queue[head]], points[q]) <= candidate_link) {
+          band[q] = 1;
+          queue.push_back(q);
+        }
+  }
   std::vector<Point_id> result;
   for (std::size_t p = 0; p < n; ++p)
     if (band[p])

@@ -149,9 +149,11 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
                            per_point.candidates, options, judge.axis_margin());
   internal::order_loops(detection.loops);
   per_point.loop_of_point = internal::loop_of_each_point(detection.loops, points.size());
-  per_point.boundary_points =
-      internal::reported_boundary_points(detection.loops, detection.open_chains, points,
-                                         neighborhood.graph, per_point.candidates, spacing);
+  const bool structured =
+      diagnostics.sampling_irregularity < options.structured_sampling_irregularity;
+  per_point.boundary_points = internal::reported_boundary_points(
+      detection.loops, detection.open_chains, points, neighborhood.graph, per_point.candidates,
+      spacing, structured ? epsilon : 0.0);
   diagnostics.warnings =
       internal::detection_warnings(detection, points, neighborhood.graph, broken_chains);
   clock.stop();

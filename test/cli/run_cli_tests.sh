@@ -308,7 +308,8 @@ problems += ["report.json: no " + k for k in keys if k not in report]
 option_keys = ["neighborhood", "criteria", "threshold", "graph", "method", "boundary",
                "reduction", "hole_classification", "hole_plane", "patch_rule", "outer_occupancy",
                "min_hole_radius_factor", "rimless_min_radius_factor", "chain_rule",
-               "chain_cover_factor", "open_chain_factor", "notch_fraction"]
+               "chain_cover_factor", "open_chain_factor", "notch_fraction",
+               "structured_sampling_irregularity"]
 diagnostic_keys = ["scale", "sampling_irregularity", "betti_0", "betti_1", "graph_edges",
                    "boundary_graph_edges", "searches", "candidates", "boundary_points",
                    "open_chains", "warnings"]
@@ -451,7 +452,7 @@ else
   if [ "$same" = yes ]; then pass "detect: --threads 1 writes the same files"; else fail "detect: --threads 1" "$same"; fi
 fi
 
-run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain --hole-plane boundary --chain-rule longest_path --notch-fraction 0
+run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain --hole-plane boundary --chain-rule longest_path --notch-fraction 0 --structured-irregularity 0
 if [ "$rc" -ne 0 ]; then
   fail "detect: options" "exit code $rc: $(head -c 600 "$tmp/err")"
 else
@@ -465,11 +466,12 @@ got = {"method": o["method"], "boundary": o["boundary"], "threshold": o["thresho
        "betti_1": d["diagnostics"]["betti_1"],
        "surface_rule": o["hole_classification"]["surface_rule"], "hole_plane": o["hole_plane"],
        "chain_rule": o["chain_rule"], "notch_fraction": o["notch_fraction"],
+       "structured_sampling_irregularity": o["structured_sampling_irregularity"],
        "warnings": isinstance(d["diagnostics"]["warnings"], list)}
 want = {"method": "feature", "boundary": "search", "threshold": 0.25, "radius": 2.2, "k": 8,
         "default_radius": False, "betti_0": None, "betti_1": None,
         "surface_rule": "parallel_chain", "hole_plane": "boundary", "chain_rule": "longest_path",
-        "notch_fraction": 0, "warnings": True}
+        "notch_fraction": 0, "structured_sampling_irregularity": 0, "warnings": True}
 bad = {k: got[k] for k, v in want.items() if got[k] != v}
 bad.update({"chosen": h["chosen"] for h in d["loops"] if h["chosen"] != "search"})
 print("ok" if not bad else json.dumps(bad))

@@ -134,6 +134,12 @@ struct Detection_options
   /// notch_fraction times its vertices is a notch of a longer border (is_border_notch): no
   /// hole, its vertices are boundary points. 0: off (before issue 12).
   double notch_fraction = 0.1;
+  /// Below this sampling irregularity the sampling is structured (range scans about 0.18, a
+  /// mesh's vertices 0.15; a jittered grid 0.3, uniform random 0.5): a candidate is missing
+  /// data, not a chance gap, and every candidate linked to the reported boundary through
+  /// candidates within epsilon is a boundary point too (a scan border on a grazing stretch, a
+  /// small hole that closes no loop). 0: off (before issue 12's stop 19).
+  double structured_sampling_irregularity = 0.25;
 };
 
 /// \throws std::invalid_argument naming `function` and the option when a value is out of range
