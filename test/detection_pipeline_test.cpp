@@ -424,15 +424,22 @@ TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options
     timed.push_back(stage);
     CHECK(seconds >= 0);
   }
-  CHECK(announced == timed);
+  // Each stage as it starts, the minimal cycles again as they advance.
+  std::vector<std::string> started = announced;
+  started.erase(std::unique(started.begin(), started.end()), started.end());
+  CHECK(started == timed);
+  CHECK(std::count(announced.begin(), announced.end(), "cycles") > 1);
   CHECK(timed.front() == "neighborhood");
   // The fraction done grows from 0 and stays below 1.
   CHECK(fractions.front() == 0);
   CHECK(std::is_sorted(fractions.begin(), fractions.end()));
   CHECK(fractions.back() < 1);
 
-  // Cancelled at each stage in turn: nothing but the options and the stages run so far.
+  // Cancelled at each call in turn: nothing but the options and the stages run so far.
   for (std::size_t stop = 0; stop < announced.size(); ++stop) {
+    std::vector<std::string> before(announced.begin(),
+                                    announced.begin() + static_cast<std::ptrdiff_t>(stop));
+    before.erase(std::unique(before.begin(), before.end()), before.end());
     std::size_t calls = 0;
     const Detection cancelled =
         detect_holes_in_coordinates(points, {}, &up, Execution::sequential,
@@ -440,7 +447,7 @@ TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options
     CHECK(cancelled.interrupted);
     CHECK(cancelled.loops.empty());
     CHECK(cancelled.per_point.criteria.empty());
-    CHECK(cancelled.diagnostics.seconds.size() == stop);
+    CHECK(cancelled.diagnostics.seconds.size() == before.size());
   }
 
   for (double bad : {-0.1, 1.1, std::nan("")}) {

@@ -47,7 +47,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   HOLES3D_NAMED_PARAMETER(normal_map, CGAL::internal_np::normal_t)
   /// Appends neighbor_radius: epsilon, the neighbourhood and Rips radius (0: the default).
   HOLES3D_NAMED_PARAMETER(neighbor_radius, CGAL::internal_np::neighbor_radius_t)
-  /// Appends callback: `bool(double fraction)` called as each stage starts; false cancels.
+  /// Appends callback: `bool(double fraction)` called as each stage starts (and as the minimal
+  /// cycles advance); false cancels.
   HOLES3D_NAMED_PARAMETER(callback, CGAL::internal_np::callback_t)
   /// Appends geom_traits: taken by no holes3d function: a call with it does not compile.
   HOLES3D_NAMED_PARAMETER(geom_traits, CGAL::internal_np::geom_traits_t)
@@ -76,7 +77,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 /// - boundary_threshold: tau of the boundary candidates (default 0.3);
 /// - detection_method: holes3d::Detection_method (default combined);
 /// - detection_options: a whole holes3d::Detection_options; the parameters above override it;
-/// - callback: `bool(double fraction)`, called as each stage starts; returning false cancels;
+/// - callback: `bool(double fraction)`, called as each stage starts and as the minimal cycles
+///   advance; returning false cancels;
 /// - boundary_probability_map: a writable map that receives Pi per point;
 /// - geom_traits: not taken by any holes3d function (see detect_holes.h): it does not compile.
 namespace parameters {

@@ -39,10 +39,14 @@ Progress_callback stage_display(bool quiet)
 {
   if (quiet || !::isatty(STDERR_FILENO))
     return {};
-  return [](const std::string& stage, double fraction) {
-    if (stage != "done")
-      std::cerr << "holes3d: " << describe(stage) << " (" << std::lround(100 * fraction) << " %)..."
-                << std::endl;
+  // A line per stage and per percent it advances (a long stage reports as it goes).
+  return [last = std::string(), last_percent = -1L](const std::string& stage,
+                                                    double fraction) mutable {
+    const long percent = std::lround(100 * fraction);
+    if (stage != "done" && (stage != last || percent != last_percent))
+      std::cerr << "holes3d: " << describe(stage) << " (" << percent << " %)..." << std::endl;
+    last = stage;
+    last_percent = percent;
     return true;
   };
 }

@@ -551,11 +551,10 @@ void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& c
 
 } // namespace
 
-std::vector<Topological_boundary>
-extract_topological_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
-                               const Persistence& persistence, Execution execution,
-                               const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
-                               const std::vector<double>& min_hole_radius)
+std::vector<Topological_boundary> extract_topological_boundaries(
+    const Point_coordinates& points, const Rips_complex_2& complex, const Persistence& persistence,
+    Execution execution, const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
+    const std::vector<double>& min_hole_radius, const std::function<bool(double)>& progress)
 {
   if (points.size() != complex.number_of_vertices())
     throw std::invalid_argument("extract_topological_boundaries: the cloud has " +
@@ -590,22 +589,37 @@ extract_topological_boundaries(const Point_coordinates& points, const Rips_compl
     if (!forest.same_tree(complex.edges()[e].u, complex.edges()[e].v))
       throw std::invalid_argument("extract_topological_boundaries: essential edge " +
                                   std::to_string(e) + " joins two trees of the forest");
+  // In tenths, each in parallel, progress reported between them: the analyses take nearly all
+  // the time (every class grows its patch; only matched ones search a minimal cycle).
+  constexpr std::size_t parts = 10;
+  constexpr double analysis_share = 0.9;
+  const auto in_parts = [&](double done, double share, const auto& body) {
+    for (std::size_t part = 0; part < parts; ++part) {
+      const std::size_t begin = k * part / parts, end = k * (part + 1) / parts;
+      internal::parallel_for(end - begin, execution, [&](std::size_t i) { body(begin + i); });
+      if (progress && !progress(done + share * double(part + 1) / double(parts)))
+        return false;
+    }
+    return true;
+  };
   std::vector<Cycle_analysis> analyses(k);
   Scratch scratch([&points] { return Point_marks(points.size()); });
-  internal::parallel_for(k, execution, [&](std::size_t i) {
-    analyses[i] =
-        analyse_cycle(points, complex, forest, persistence.essential_edges[i], scratch.local());
-    drop_sampling_gaps(analyses[i], min_hole_radius);
-  });
+  if (!in_parts(0.0, analysis_share, [&](std::size_t i) {
+        analyses[i] =
+            analyse_cycle(points, complex, forest, persistence.essential_edges[i], scratch.local());
+        drop_sampling_gaps(analyses[i], min_hole_radius);
+      }))
+    return {};
   const std::vector<std::uint32_t> matched = match_holes(analyses);
   std::vector<Topological_boundary> boundaries(k);
-  internal::parallel_for(k, execution, [&](std::size_t i) {
-    if (matched[i] != none)
-      find_minimal_cycle(points, complex, shortcut_vertices, analyses[i],
-                         analyses[i].gaps[matched[i]], scratch.local());
-    boundaries[i] = std::move(analyses[i].boundary);
-    analyses[i] = Cycle_analysis();
-  });
+  if (!in_parts(analysis_share, 1 - analysis_share, [&](std::size_t i) {
+        if (matched[i] != none)
+          find_minimal_cycle(points, complex, shortcut_vertices, analyses[i],
+                             analyses[i].gaps[matched[i]], scratch.local());
+        boundaries[i] = std::move(analyses[i].boundary);
+        analyses[i] = Cycle_analysis();
+      }))
+    return {};
   return boundaries;
 }
 

@@ -34,8 +34,15 @@ Topological_holes find_topological_holes(const Point_coordinates& points,
     shortcuts[p] = criteria[p].max_angle_vertices;
     min_hole_radius[p] = min_hole_radius_factor * criteria[p].mean_distance;
   }
-  result.cycles = extract_topological_boundaries(points, complex, persistence, execution, shortcuts,
-                                                 min_hole_radius);
+  bool cancelled = false;
+  result.cycles = extract_topological_boundaries(
+      points, complex, persistence, execution, shortcuts, min_hole_radius, [&](double done) {
+        // Short of the share's end, which the next stage announces.
+        cancelled = !clock.advance(fraction + (0.55 + 0.44 * done) * share);
+        return !cancelled;
+      });
+  if (cancelled)
+    return result;
   result.cycles.erase(std::remove_if(result.cycles.begin(), result.cycles.end(),
                                      [](const Topological_boundary& b) { return !b.is_hole; }),
                       result.cycles.end());

@@ -15,7 +15,8 @@ namespace holes3d {
 using Stage_seconds = std::vector<std::pair<std::string, double>>;
 
 /// Called as each stage starts with its name and the fraction of the run done before it, in
-/// [0, 1] (and with "done", 1 at the end). Returning false cancels the run at that point.
+/// [0, 1] (and with "done", 1 at the end), and within a long stage (the minimal cycles) with its
+/// name again as it advances. Returning false cancels the run at that point.
 using Progress_callback = std::function<bool(const std::string& stage, double fraction)>;
 
 /// Times consecutive stages into a Stage_seconds and announces each start.
@@ -41,6 +42,12 @@ public:
     name_ = name;
     stage_start_ = Clock::now();
     return true;
+  }
+  /// Reports progress within the running stage, `fraction` of the run being done.
+  /// \returns false when the progress callback asks to cancel.
+  bool advance(double fraction)
+  {
+    return !progress_ || name_.empty() || progress_(name_, fraction);
   }
   /// Ends the running stage, if any.
   void stop()

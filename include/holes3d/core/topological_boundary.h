@@ -7,6 +7,7 @@
 #include <holes3d/core/types.h>
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace holes3d {
@@ -50,7 +51,9 @@ struct Topological_boundary
 /// (one pair per point: its max-angle vertices), constrict each B_min (section 5); a point's
 /// own id in its pair means no vertex. `min_hole_radius`, when not empty (one radius per
 /// point), rejects the gaps narrower than its mean over their rim before the holes are shared
-/// out: gaps of the sampling, which no Dijkstra search then visits.
+/// out: gaps of the sampling, which no Dijkstra search then visits. `progress`, when given, is
+/// called on the calling thread after each tenth of the work with the fraction done, in (0, 1];
+/// returning false stops the extraction, which then returns no boundaries.
 /// \throws std::invalid_argument if the cloud is not the complex's, or `persistence` names edges
 ///         the complex does not have or an essential edge whose ends the forest does not join,
 ///         or shortcut_vertices is neither empty nor one pair of point ids per point, or
@@ -60,7 +63,8 @@ extract_topological_boundaries(const Point_coordinates& points, const Rips_compl
                                const Persistence& persistence,
                                Execution execution = Execution::sequential,
                                const std::vector<std::array<Point_id, 2>>& shortcut_vertices = {},
-                               const std::vector<double>& min_hole_radius = {});
+                               const std::vector<double>& min_hole_radius = {},
+                               const std::function<bool(double)>& progress = {});
 
 } // namespace holes3d
 
