@@ -174,12 +174,12 @@ Parameters
                 0: off (None: the command line's default).
   threads       None: all cores; 1: sequential; N: at most N worker threads while the call
                 runs (TBB's process-wide limit). Results do not depend on it.
-  progress      None, or progress(stage, fraction) called as each stage starts (fraction of
-                the run done, in [0, 1]); an exception raised in it cancels the run and
-                propagates.
+  progress      None, or progress(stage, fraction) called as each stage starts and as the
+                minimal cycles advance (fraction of the run done, in [0, 1]); an exception
+                raised in it cancels the run and propagates.
 
-The GIL is released while the core runs. Ctrl-C is honoured as the next stage starts: the run
-stops and KeyboardInterrupt is raised. Bad arrays or options raise ValueError (for the core's
+The GIL is released while the core runs. Ctrl-C is honoured as the next stage starts (or the
+minimal cycles advance by a tenth): the run stops and KeyboardInterrupt is raised. Bad arrays or options raise ValueError (for the core's
 checks, with the message the command line prints). Unlike `holes3d detect` there is no memory
 budget: a radius far above the spacing can exhaust memory.
 

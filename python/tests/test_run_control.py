@@ -60,8 +60,9 @@ def test_an_exception_from_progress_cancels_the_run(plane):
 
 
 def test_the_gil_is_released_while_the_core_runs():
-    # No Python code runs inside a stage (progress is called between stages), so this thread's
-    # Python loop can tick in the middle of one only if the core does not hold the GIL.
+    # No Python code runs between two progress calls (at stage starts, and as the minimal
+    # cycles advance), so this thread's Python loop can tick in the middle of such a stretch
+    # only if the core does not hold the GIL.
     points = jittered_grid(150_000)
     starts = []  # (stage, when it started), and the end of the run
 
