@@ -179,9 +179,10 @@ Parameters
                 raised in it cancels the run and propagates.
 
 The GIL is released while the core runs. Ctrl-C is honoured as the next stage starts (or the
-minimal cycles advance by a tenth): the run stops and KeyboardInterrupt is raised. Bad arrays or options raise ValueError (for the core's
-checks, with the message the command line prints). Unlike `holes3d detect` there is no memory
-budget: a radius far above the spacing can exhaust memory.
+minimal cycles advance by a tenth): the run stops and KeyboardInterrupt is raised. Bad arrays
+or options raise ValueError (for the core's checks, with the message the command line prints).
+Unlike `holes3d detect` there is no memory budget: a radius far above the spacing can exhaust
+memory.
 
 Returns a Detection.
 )doc";

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace holes3d::internal {
 
@@ -36,23 +38,26 @@ Boundary_kind choose(const Detected_loop& loop, Boundary_kind kind,
 {
   if (kind != Boundary_kind::tightest && boundary_of(loop, kind))
     return kind;
-  constexpr Boundary_kind kinds[] = {Boundary_kind::search, Boundary_kind::constricted,
-                                     Boundary_kind::minimal};
+  // The boundaries on the rim, each counted once.
+  std::vector<std::pair<Boundary_kind, const Loop_boundary*>> rim;
   std::size_t most_vertices = 0;
-  for (Boundary_kind k : kinds) {
+  for (Boundary_kind k :
+       {Boundary_kind::search, Boundary_kind::constricted, Boundary_kind::minimal}) {
     const Loop_boundary* boundary = boundary_of(loop, k);
-    if (boundary && boundary->metrics.closed && on_rim(*boundary, candidates))
+    if (!boundary || !on_rim(*boundary, candidates))
+      continue;
+    rim.emplace_back(k, boundary);
+    if (boundary->metrics.closed)
       most_vertices = std::max(most_vertices, boundary->vertices.size());
   }
-  // Passes from the strictest: closed and not coarse, closed, any.
+  // Passes from the strictest: closed and not coarse, closed, any; the shortest in each.
   for (int pass = 0; pass < 3; ++pass) {
     std::optional<Boundary_kind> best;
     double best_length = std::numeric_limits<double>::infinity();
-    for (Boundary_kind k : kinds) {
-      const Loop_boundary* boundary = boundary_of(loop, k);
-      if (!boundary || (pass < 2 && !boundary->metrics.closed) ||
+    for (const auto& [k, boundary] : rim) {
+      if ((pass < 2 && !boundary->metrics.closed) ||
           (pass == 0 && 2 * boundary->vertices.size() < most_vertices) ||
-          !on_rim(*boundary, candidates) || boundary->metrics.length >= best_length)
+          boundary->metrics.length >= best_length)
         continue;
       best = k;
       best_length = boundary->metrics.length;

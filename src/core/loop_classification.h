@@ -17,9 +17,8 @@ namespace holes3d::internal {
 /// border; a closed cycle through data is not), else the first closed one of search, minimal and
 /// constricted, else the first it has), its classification and, unless it is an outer border,
 /// its type: physical for a rimless hole (surrounded by surface by definition), else the
-/// classification's. `axis_margin` bounds how far an opening may stray
-/// from the boundary's axis (Hole_plane::opening); `graph` gives the surface around a loop
-/// (Hole_plane::sight).
+/// classification's. `axis_margin` bounds how far an opening may stray from the boundary's axis
+/// (Hole_plane::opening); `graph` gives the surface around a loop (Hole_plane::sight).
 void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& points,
                     const Neighborhood_graph& graph, const Normal_vectors& normals,
                     const Boundary_candidates& candidates, const Detection_options& options,
