@@ -137,6 +137,13 @@ bool same_boundary(const std::optional<Loop_boundary>& a, const std::optional<Lo
          (!a || (a->vertices == b->vertices && same_metrics(a->metrics, b->metrics)));
 }
 
+/// Whether point q links to the reported boundary on structured sampling.
+bool links(const Detection& detection, Point_id q)
+{
+  return detection.per_point.candidates.is_candidate[q] ||
+         detection.per_point.criteria[q].probability >= detection.options.structured_link_threshold;
+}
+
 void check_bookkeeping(const Detection& detection, const Point_coordinates& points = cloud())
 {
   const std::size_t n = points.size();
@@ -161,8 +168,8 @@ void check_bookkeeping(const Detection& detection, const Point_coordinates& poin
                                                  (a[2] - b[2]) * (a[2] - b[2])) <= reach;
                               })))
       expected.push_back(q);
-  // On structured sampling, and the candidates linked to those through candidates within
-  // epsilon.
+  // On structured sampling, and the points linked to those within epsilon through candidates
+  // and points of the link threshold's probability.
   if (detection.diagnostics.sampling_irregularity <
       detection.options.structured_sampling_irregularity) {
     std::vector<char> reported(n, 0);
@@ -172,7 +179,7 @@ void check_bookkeeping(const Detection& detection, const Point_coordinates& poin
     for (std::size_t head = 0; head < expected.size(); ++head)
       for (Point_id q = 0; q < n; ++q) {
         const auto &a = points[expected[head]], &b = points[q];
-        if (!reported[q] && detection.per_point.candidates.is_candidate[q] &&
+        if (!reported[q] && links(detection, q) &&
             std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) <= epsilon) {
           reported[q] = 1;
           expected.push_back(q);
@@ -457,6 +464,9 @@ TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options
     Detection_options occupancy;
     occupancy.outer_occupancy = bad;
     CHECK_THROWS_AS(detect_holes_in_coordinates(points, occupancy), std::invalid_argument);
+    Detection_options link;
+    link.structured_link_threshold = bad;
+    CHECK_THROWS_AS(detect_holes_in_coordinates(points, link), std::invalid_argument);
   }
   const Normal_vectors fewer(points.size() - 1, {0, 0, 1});
   CHECK_THROWS_AS(detect_holes_in_coordinates(points, {}, &fewer), std::invalid_argument);
@@ -589,13 +599,16 @@ TEST_CASE("option choices: each option's table names every value once, its defau
   CHECK(holes3d::choice_names<holes3d::Hole_plane>("|") == "sight|opening|boundary");
 }
 
-TEST_CASE("detect_holes_in_coordinates: on structured sampling, candidates linked to the "
+TEST_CASE("detect_holes_in_coordinates: on structured sampling, points linked to the "
           "boundary are boundary points",
           "[loops]")
 {
-  const auto detect_linking = [](const Point_coordinates& points, double irregularity) {
+  const auto detect_linking = [](const Point_coordinates& points, double irregularity,
+                                 double link_threshold =
+                                     Detection_options().structured_link_threshold) {
     Detection_options options;
     options.structured_sampling_irregularity = irregularity;
+    options.structured_link_threshold = link_threshold;
     return detect_holes_in_coordinates(points, options);
   };
   // A drilled plate scanned in noisy scan lines: structured, its rim bands wider than the
@@ -616,24 +629,34 @@ TEST_CASE("detect_holes_in_coordinates: on structured sampling, candidates linke
   std::set_difference(with.begin(), with.end(), without.begin(), without.end(),
                       std::back_inserter(added));
   CHECK(!added.empty());
-  // The added points are by the rims (within 4 spacings of a rim point), not interior noise.
-  const double scene_spacing = linked.diagnostics.scale.average_spacing;
+  // The added points are by the rims (within 2 epsilon of a rim point: the band on the grazing
+  // side is wide, and weak evidence links there), not interior noise.
+  const double reach = 2 * linked.diagnostics.scale.epsilon;
   std::size_t near_rim = 0;
   for (Point_id p : added)
     for (std::size_t q = 0; q < points.size(); ++q)
       if (scene.boundary_labels[q] >= 0 &&
           std::hypot(points[p][0] - points[q][0], points[p][1] - points[q][1],
-                     points[p][2] - points[q][2]) <= 4 * scene_spacing) {
+                     points[p][2] - points[q][2]) <= reach) {
         ++near_rim;
         break;
       }
   CHECK(near_rim == added.size());
-  // Closed under candidate links within epsilon.
+  // Weaker evidence links too: some added points are no candidates, and with the link
+  // threshold at 1 only candidates link (fewer points).
+  CHECK(std::any_of(added.begin(), added.end(),
+                    [&](Point_id p) { return !linked.per_point.candidates.is_candidate[p]; }));
+  const std::vector<Point_id> candidates_only =
+      detect_linking(points, Detection_options().structured_sampling_irregularity, 1)
+          .per_point.boundary_points;
+  CHECK(candidates_only.size() < with.size());
+  CHECK(std::includes(with.begin(), with.end(), candidates_only.begin(), candidates_only.end()));
+  // Closed under the links within epsilon.
   const double epsilon = linked.diagnostics.scale.epsilon;
   const std::set<Point_id> reported(with.begin(), with.end());
   std::size_t open_links = 0;
   for (std::size_t p = 0; p < points.size(); ++p)
-    if (linked.per_point.candidates.is_candidate[p] && !reported.count(Point_id(p)))
+    if (links(linked, Point_id(p)) && !reported.count(Point_id(p)))
       for (Point_id q : reported)
         open_links += std::hypot(points[p][0] - points[q][0], points[p][1] - points[q][1],
                                  points[p][2] - points[q][2]) <= epsilon;

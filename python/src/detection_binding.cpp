@@ -91,6 +91,7 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
                             const std::string& hole_plane, const std::string& patch_rule,
                             const std::string& chain_rule, std::optional<double> notch_fraction,
                             std::optional<double> structured_sampling_irregularity,
+                            std::optional<double> structured_link_threshold,
                             std::optional<long long> threads, py::object progress)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -112,6 +113,8 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
     options.notch_fraction = *notch_fraction; // the core checks the range and names it
   if (structured_sampling_irregularity)
     options.structured_sampling_irregularity = *structured_sampling_irregularity;
+  if (structured_link_threshold)
+    options.structured_link_threshold = *structured_link_threshold; // the core checks it
 
   const Point_coordinates points = points_from_array(points_object);
   std::optional<Normal_vectors> normals;
@@ -169,9 +172,13 @@ Parameters
   notch_fraction  a candidate hole on a boundary-graph component more than 1 / F times its
                 size is a notch of a longer border, not a hole; 0: off (None: the
                 command line's default), in [0, 1].
-  structured_sampling_irregularity  below this sampling irregularity every candidate
-                linked to the reported boundary through candidates is a boundary point too;
-                0: off (None: the command line's default).
+  structured_sampling_irregularity  below this sampling irregularity every point of
+                structured_link_threshold's probability linked to the reported boundary
+                through such points is a boundary point too; 0: off (None: the command
+                line's default).
+  structured_link_threshold  on structured sampling, the boundary probability from which
+                a point links to the reported boundary (candidates always link), in [0, 1]
+                (None: the command line's default).
   threads       None: all cores; 1: sequential; N: at most N worker threads while the call
                 runs (TBB's process-wide limit). Results do not depend on it.
   progress      None, or progress(stage, fraction) called as each stage starts and as the
@@ -491,7 +498,8 @@ void bind_detection(py::module_& m)
         py::arg("patch_rule") = choice_name(defaults.patch_rule),
         py::arg("chain_rule") = choice_name(defaults.chain_rule),
         py::arg("notch_fraction") = py::none(),
-        py::arg("structured_sampling_irregularity") = py::none(), py::arg("threads") = py::none(),
+        py::arg("structured_sampling_irregularity") = py::none(),
+        py::arg("structured_link_threshold") = py::none(), py::arg("threads") = py::none(),
         py::arg("progress") = py::none());
 }
 

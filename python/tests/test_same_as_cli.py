@@ -73,7 +73,8 @@ def test_detect_gives_the_command_lines_files(cli, tmp_path, name):
      dict(surface_rule="parallel_chain", hole_plane="boundary")),
     (["--patch-rule", "facing", "--chain-rule", "longest_path", "--notch-fraction", "0"],
      dict(patch_rule="facing", chain_rule="longest_path", notch_fraction=0.0)),
-    (["--structured-irregularity", "0.4"], dict(structured_sampling_irregularity=0.4)),
+    (["--structured-irregularity", "0.4", "--link-threshold", "0.2"],
+     dict(structured_sampling_irregularity=0.4, structured_link_threshold=0.2)),
 ])
 def test_options_mean_what_the_command_lines_mean(cli, tmp_path, plane, options, keywords):
     summary, report, loops, boundary = cli_detect(cli, data_path("plane_holes.ply"), tmp_path,

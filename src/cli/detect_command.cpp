@@ -114,11 +114,18 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
   detect
       ->add_option("--structured-irregularity", arguments.structured_irregularity,
                    "Below this sampling irregularity (range scans about 0.18, uniform random "
-                   "0.5) every candidate linked to the reported boundary through candidates is "
-                   "a boundary point too (a scan border or small hole that closes no loop); 0 "
-                   "turns it off (default: " +
+                   "0.5) every point of --link-threshold's probability linked to the reported "
+                   "boundary through such points is a boundary point too (a scan border or "
+                   "small hole that closes no loop); 0 turns it off (default: " +
                        format(defaults.structured_sampling_irregularity) + ")")
       ->type_name("X");
+  detect
+      ->add_option("--link-threshold", arguments.link_threshold,
+                   "On structured sampling, the boundary probability from which a point links "
+                   "to the reported boundary (hysteresis: weaker evidence joined to strong; "
+                   "candidates always link), in [0, 1] (default: " +
+                       format(defaults.structured_link_threshold) + ")")
+      ->type_name("P");
   detect
       ->add_option("--svg", arguments.svg,
                    "Also write a picture of the result: the cloud seen along its smallest "
@@ -160,6 +167,9 @@ void run_detect_command(const Detect_arguments& arguments)
   if (!arguments.structured_irregularity.empty())
     options.structured_sampling_irregularity =
         parse_fraction("--structured-irregularity", arguments.structured_irregularity);
+  if (!arguments.link_threshold.empty())
+    options.structured_link_threshold =
+        parse_fraction("--link-threshold", arguments.link_threshold);
   if (!arguments.patch_rule.empty())
     options.patch_rule = parse_option_choice<Patch_rule>("--patch-rule", arguments.patch_rule);
 

@@ -23,6 +23,7 @@ struct Detect_arguments
   std::string chain_rule;
   std::string notch_fraction;
   std::string structured_irregularity;
+  std::string link_threshold;
   std::string patch_rule;
   /// Also an SVG picture of the result (empty: none).
   std::string svg;

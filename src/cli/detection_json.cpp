@@ -50,6 +50,7 @@ Json options_json(const Detection_options& options)
   json["open_chain_factor"] = options.open_chain_factor;
   json["notch_fraction"] = options.notch_fraction;
   json["structured_sampling_irregularity"] = options.structured_sampling_irregularity;
+  json["structured_link_threshold"] = options.structured_link_threshold;
   return json;
 }
 

@@ -26,10 +26,12 @@ std::vector<std::int32_t> loop_of_each_point(const std::vector<Detected_loop>& l
   return loop_of_point;
 }
 
-std::vector<Point_id> reported_boundary_points(
-    const std::vector<Detected_loop>& loops, const std::vector<std::vector<Point_id>>& open_chains,
-    const Point_coordinates& points, const Neighborhood_graph& graph,
-    const Boundary_candidates& candidates, double spacing, double candidate_link)
+std::vector<Point_id>
+reported_boundary_points(const std::vector<Detected_loop>& loops,
+                         const std::vector<std::vector<Point_id>>& open_chains,
+                         const Point_coordinates& points, const Neighborhood_graph& graph,
+                         const Boundary_candidates& candidates, double spacing,
+                         const std::vector<std::uint8_t>& linkable, double link)
 {
   const std::size_t n = points.size();
   std::vector<char> on_loop(n, 0);
@@ -50,15 +52,14 @@ std::vector<Point_id> reported_boundary_points(
       for (Point_id q : graph.neighbors(static_cast<Point_id>(p)))
         if (candidates.is_candidate[q] && distance(points[p], points[q]) <= 2 * spacing)
           band[q] = 1;
-  if (candidate_link > 0) {
+  if (!linkable.empty()) {
     std::vector<Point_id> queue;
     for (std::size_t p = 0; p < n; ++p)
       if (band[p])
         queue.push_back(static_cast<Point_id>(p));
     for (std::size_t head = 0; head < queue.size(); ++head)
       for (Point_id q : graph.neighbors(queue[head]))
-        if (!band[q] && candidates.is_candidate[q] &&
-            distance(points[queue[head]], points[q]) <= candidate_link) {
+        if (!band[q] && linkable[q] && distance(points[queue[head]], points[q]) <= link) {
           band[q] = 1;
           queue.push_back(q);
         }

@@ -39,6 +39,8 @@ void check_detection_options(const Detection_options& options, const char* funct
         options.threshold);
   check(options.outer_occupancy >= 0 && options.outer_occupancy <= 1, "outer_occupancy",
         "in [0, 1]", options.outer_occupancy);
+  check(options.structured_link_threshold >= 0 && options.structured_link_threshold <= 1,
+        "structured_link_threshold", "in [0, 1]", options.structured_link_threshold);
   check(options.notch_fraction >= 0 && options.notch_fraction <= 1, "notch_fraction", "in [0, 1]",
         options.notch_fraction);
   for (const auto& [value, name] :

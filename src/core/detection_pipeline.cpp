@@ -74,6 +74,20 @@ double sampling_gap_factor(const Detection_options& options, double irregularity
   return 0.9 * options.min_hole_radius_factor * irregularity;
 }
 
+/// On structured sampling, the points that link to the reported boundary: the candidates and
+/// the points of at least the link threshold's probability; none otherwise.
+std::vector<std::uint8_t> linkable_points(const Detection& detection,
+                                          const Detection_options& options)
+{
+  if (!(detection.diagnostics.sampling_irregularity < options.structured_sampling_irregularity))
+    return {};
+  std::vector<std::uint8_t> linkable = detection.per_point.candidates.is_candidate;
+  for (std::size_t p = 0; p < linkable.size(); ++p)
+    if (detection.per_point.criteria[p].probability >= options.structured_link_threshold)
+      linkable[p] = 1;
+  return linkable;
+}
+
 /// The pipeline on `points`, from their scale pass when one is given (else it runs first).
 Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
                  const Detection_options& options, const Normal_vectors* normals,
@@ -149,11 +163,9 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
                            per_point.candidates, options, judge.axis_margin());
   internal::order_loops(detection.loops);
   per_point.loop_of_point = internal::loop_of_each_point(detection.loops, points.size());
-  const bool structured =
-      diagnostics.sampling_irregularity < options.structured_sampling_irregularity;
   per_point.boundary_points = internal::reported_boundary_points(
       detection.loops, detection.open_chains, points, neighborhood.graph, per_point.candidates,
-      spacing, structured ? epsilon : 0.0);
+      spacing, linkable_points(detection, options), epsilon);
   diagnostics.warnings =
       internal::detection_warnings(detection, points, neighborhood.graph, broken_chains);
   clock.stop();

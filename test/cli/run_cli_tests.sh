@@ -383,6 +383,8 @@ expect_error "detect: bad --chain-rule" "--chain-rule: must be one of chain_cove
   detect "$good" --chain-rule all
 expect_error "detect: --notch-fraction above 1" "--notch-fraction: must be between 0 and 1, got '2'" \
   detect "$good" --notch-fraction 2
+expect_error "detect: --link-threshold below 0" "--link-threshold: must be between 0 and 1, got '-1'" \
+  detect "$good" --link-threshold -1
 expect_error "detect: bad --boundary" "--boundary: must be one of tightest, minimal, search, constricted; got 'loose'" \
   detect "$good" --boundary loose
 expect_error "detect: --threshold above 1" "--threshold: must be between 0 and 1, got '1.5'" \
@@ -452,7 +454,7 @@ else
   if [ "$same" = yes ]; then pass "detect: --threads 1 writes the same files"; else fail "detect: --threads 1" "$same"; fi
 fi
 
-run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain --hole-plane boundary --chain-rule longest_path --notch-fraction 0 --structured-irregularity 0
+run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain --hole-plane boundary --chain-rule longest_path --notch-fraction 0 --structured-irregularity 0 --link-threshold 0.4
 if [ "$rc" -ne 0 ]; then
   fail "detect: options" "exit code $rc: $(head -c 600 "$tmp/err")"
 else
@@ -467,11 +469,13 @@ got = {"method": o["method"], "boundary": o["boundary"], "threshold": o["thresho
        "surface_rule": o["hole_classification"]["surface_rule"], "hole_plane": o["hole_plane"],
        "chain_rule": o["chain_rule"], "notch_fraction": o["notch_fraction"],
        "structured_sampling_irregularity": o["structured_sampling_irregularity"],
+       "structured_link_threshold": o["structured_link_threshold"],
        "warnings": isinstance(d["diagnostics"]["warnings"], list)}
 want = {"method": "feature", "boundary": "search", "threshold": 0.25, "radius": 2.2, "k": 8,
         "default_radius": False, "betti_0": None, "betti_1": None,
         "surface_rule": "parallel_chain", "hole_plane": "boundary", "chain_rule": "longest_path",
-        "notch_fraction": 0, "structured_sampling_irregularity": 0, "warnings": True}
+        "notch_fraction": 0, "structured_sampling_irregularity": 0,
+        "structured_link_threshold": 0.4, "warnings": True}
 bad = {k: got[k] for k, v in want.items() if got[k] != v}
 bad.update({"chosen": h["chosen"] for h in d["loops"] if h["chosen"] != "search"})
 print("ok" if not bad else json.dumps(bad))
