@@ -137,11 +137,16 @@ bool same_boundary(const std::optional<Loop_boundary>& a, const std::optional<Lo
          (!a || (a->vertices == b->vertices && same_metrics(a->metrics, b->metrics)));
 }
 
-/// Whether point q links to the reported boundary on structured sampling.
+/// Whether point q links to the reported boundary on structured sampling: it and its two
+/// max-angle vertices are above the lower of the two thresholds.
 bool links(const Detection& detection, Point_id q)
 {
-  return detection.per_point.candidates.is_candidate[q] ||
-         detection.per_point.criteria[q].probability >= detection.options.structured_link_threshold;
+  const auto& criteria = detection.per_point.criteria;
+  const double low =
+      std::min(detection.options.threshold, detection.options.structured_link_threshold);
+  return criteria[q].probability > low &&
+         criteria[criteria[q].max_angle_vertices[0]].probability > low &&
+         criteria[criteria[q].max_angle_vertices[1]].probability > low;
 }
 
 void check_bookkeeping(const Detection& detection, const Point_coordinates& points = cloud())
@@ -169,7 +174,7 @@ void check_bookkeeping(const Detection& detection, const Point_coordinates& poin
                               })))
       expected.push_back(q);
   // On structured sampling, and the points linked to those within epsilon through candidates
-  // and points of the link threshold's probability.
+  // at the link threshold.
   if (detection.diagnostics.sampling_irregularity <
       detection.options.structured_sampling_irregularity) {
     std::vector<char> reported(n, 0);
@@ -643,7 +648,7 @@ TEST_CASE("detect_holes_in_coordinates: on structured sampling, points linked to
       }
   CHECK(near_rim == added.size());
   // Weaker evidence links too: some added points are no candidates, and with the link
-  // threshold at 1 only candidates link (fewer points).
+  // threshold at 1 (above the threshold) only candidates link (fewer points).
   CHECK(std::any_of(added.begin(), added.end(),
                     [&](Point_id p) { return !linked.per_point.candidates.is_candidate[p]; }));
   const std::vector<Point_id> candidates_only =

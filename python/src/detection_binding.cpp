@@ -172,13 +172,13 @@ Parameters
   notch_fraction  a candidate hole on a boundary-graph component more than 1 / F times its
                 size is a notch of a longer border, not a hole; 0: off (None: the
                 command line's default), in [0, 1].
-  structured_sampling_irregularity  below this sampling irregularity every point of
-                structured_link_threshold's probability linked to the reported boundary
-                through such points is a boundary point too; 0: off (None: the command
-                line's default).
-  structured_link_threshold  on structured sampling, the boundary probability from which
-                a point links to the reported boundary (candidates always link), in [0, 1]
-                (None: the command line's default).
+  structured_sampling_irregularity  below this sampling irregularity every candidate at
+                structured_link_threshold linked to the reported boundary through such
+                candidates is a boundary point too; 0: off (None: the command line's
+                default).
+  structured_link_threshold  on structured sampling, the lower threshold of a hysteresis:
+                a point that passes the candidate test at it links to the reported boundary,
+                in [0, 1] (None: the command line's default).
   threads       None: all cores; 1: sequential; N: at most N worker threads while the call
                 runs (TBB's process-wide limit). Results do not depend on it.
   progress      None, or progress(stage, fraction) called as each stage starts and as the

@@ -114,16 +114,16 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
   detect
       ->add_option("--structured-irregularity", arguments.structured_irregularity,
                    "Below this sampling irregularity (range scans about 0.18, uniform random "
-                   "0.5) every point of --link-threshold's probability linked to the reported "
-                   "boundary through such points is a boundary point too (a scan border or "
-                   "small hole that closes no loop); 0 turns it off (default: " +
+                   "0.5) every candidate at --link-threshold linked to the reported boundary "
+                   "through such candidates is a boundary point too (a scan border or small "
+                   "hole that closes no loop); 0 turns it off (default: " +
                        format(defaults.structured_sampling_irregularity) + ")")
       ->type_name("X");
   detect
       ->add_option("--link-threshold", arguments.link_threshold,
-                   "On structured sampling, the boundary probability from which a point links "
-                   "to the reported boundary (hysteresis: weaker evidence joined to strong; "
-                   "candidates always link), in [0, 1] (default: " +
+                   "On structured sampling, the lower threshold of a hysteresis: a point that "
+                   "passes the candidate test at it links to the reported boundary, in [0, 1] "
+                   "(default: " +
                        format(defaults.structured_link_threshold) + ")")
       ->type_name("P");
   detect

@@ -16,6 +16,7 @@
 #include "loop_judgement.h"
 #include "topological_holes.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -74,18 +75,16 @@ double sampling_gap_factor(const Detection_options& options, double irregularity
   return 0.9 * options.min_hole_radius_factor * irregularity;
 }
 
-/// On structured sampling, the points that link to the reported boundary: the candidates and
-/// the points of at least the link threshold's probability; none otherwise.
+/// On structured sampling, the points that link to the reported boundary: the candidates at
+/// the lower of the two thresholds (hysteresis); none otherwise.
 std::vector<std::uint8_t> linkable_points(const Detection& detection,
                                           const Detection_options& options)
 {
   if (!(detection.diagnostics.sampling_irregularity < options.structured_sampling_irregularity))
     return {};
-  std::vector<std::uint8_t> linkable = detection.per_point.candidates.is_candidate;
-  for (std::size_t p = 0; p < linkable.size(); ++p)
-    if (detection.per_point.criteria[p].probability >= options.structured_link_threshold)
-      linkable[p] = 1;
-  return linkable;
+  return select_boundary_candidates(detection.per_point.criteria,
+                                    std::min(options.threshold, options.structured_link_threshold))
+      .is_candidate;
 }
 
 /// The pipeline on `points`, from their scale pass when one is given (else it runs first).

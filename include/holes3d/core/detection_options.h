@@ -136,14 +136,15 @@ struct Detection_options
   double notch_fraction = 0.1;
   /// Below this sampling irregularity the sampling is structured (range scans about 0.18, a
   /// mesh's vertices 0.15; a jittered grid 0.3, uniform random 0.5): a candidate is missing
-  /// data, not a chance gap, and every point of weaker evidence (structured_link_threshold)
-  /// linked to the reported boundary through such points within epsilon is a boundary point
-  /// too (a scan border on a grazing stretch, a small hole that closes no loop). 0: off (before
-  /// issue 12's stop 19).
+  /// data, not a chance gap, and every candidate at structured_link_threshold linked to the
+  /// reported boundary through such candidates within epsilon is a boundary point too (a scan
+  /// border on a grazing stretch, a small hole that closes no loop). 0: off (before issue 12's
+  /// stop 19).
   double structured_sampling_irregularity = 0.25;
-  /// On structured sampling, the boundary probability from which a point links to the reported
-  /// boundary: hysteresis, weaker evidence joined to strong (Canny's edge linking). Candidates
-  /// (`threshold` and their max-angle vertices' test) always link. In [0, 1].
+  /// On structured sampling, the lower threshold of a hysteresis (Canny's edge linking): a
+  /// point that passes the candidate test at it (its probability and its two max-angle
+  /// vertices' above it) links to the reported boundary; at `threshold` or above only the
+  /// candidates do. In [0, 1].
   double structured_link_threshold = 0.25;
 };
 
