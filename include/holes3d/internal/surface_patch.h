@@ -118,6 +118,8 @@ constexpr std::uint32_t no_circle = std::numeric_limits<std::uint32_t>::max();
 /// The empty circles wider than `min_radius` centred inside `polygon` (odd crossings), in the
 /// Delaunay triangulation's face order. Local maxima of the distance to a finite point set are
 /// Voronoi vertices, so the widest of them is the largest empty circle inside the polygon.
+/// The sites are inserted in their order, each from the last one's face: fast when each lies
+/// near the one before (a patch in growth order); of coincident sites the first is kept.
 std::vector<Empty_circle> empty_circles_inside(const std::vector<Point_2>& sites,
                                                const Polygon_2& polygon, double min_radius);
 
