@@ -1,5 +1,6 @@
 // B_initial and B_min of the essential edges (ALGORITHMS.md 3.5-3.6) on analytic clouds.
 #include <holes3d/core/neighborhood_graph.h>
+#include <holes3d/core/normals.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
 #include <holes3d/core/topological_boundary.h>
@@ -291,5 +292,66 @@ TEST_CASE("extract_topological_boundaries: gaps narrower than min_hole_radius ar
   CHECK_THROWS_AS(extract_topological_boundaries(pipeline.points, pipeline.complex,
                                                  pipeline.persistence, Execution::sequential, {},
                                                  std::vector<double>(n - 1, 0.0)),
+                  std::invalid_argument);
+}
+
+TEST_CASE("extract_topological_boundaries: screening the classes by gap sites keeps the holes",
+          "[cycles]")
+{
+  // Uniform random: sampling gaps everywhere, and most classes surround no hole.
+  const std::vector<test::Disc> holes = {{12, 12, 5}, {28, 25, 4}};
+  test::Random random(7);
+  Point_coordinates points;
+  while (points.size() < 3000) {
+    const double x = 40 * random.uniform(), y = 40 * random.uniform();
+    bool inside = false;
+    for (const test::Disc& d : holes)
+      inside = inside || std::hypot(x - d.x, y - d.y) < d.radius;
+    if (!inside)
+      points.push_back({x, y, 0.0});
+  }
+  const Pipeline pipeline = run_pipeline(std::move(points));
+  const std::size_t n = pipeline.points.size();
+  // Wider than the sampling's gaps, narrower than the holes.
+  const std::vector<double> floor(n, 0.5 * holes[1].radius);
+  const Normal_vectors normals(n, {0, 0, 1});
+  const auto plain = extract_topological_boundaries(
+      pipeline.points, pipeline.complex, pipeline.persistence, Execution::sequential, {}, floor);
+  const auto screened =
+      extract_topological_boundaries(pipeline.points, pipeline.complex, pipeline.persistence,
+                                     Execution::sequential, {}, floor, normals);
+  REQUIRE(plain.size() == screened.size());
+  REQUIRE(plain.size() > 20);
+  const auto hole_cycles = [](const std::vector<Topological_boundary>& boundaries) {
+    std::set<std::vector<Point_id>> cycles;
+    for (const Topological_boundary& b : boundaries)
+      if (b.is_hole) {
+        std::vector<Point_id> cycle = b.minimal;
+        std::sort(cycle.begin(), cycle.end());
+        cycles.insert(cycle);
+      }
+    return cycles;
+  };
+  CHECK(hole_cycles(plain).size() == holes.size());
+  CHECK(hole_cycles(screened) == hole_cycles(plain));
+  // The classes that are no hole grew no patch to keep, or let it go.
+  std::size_t plain_patches = 0, screened_patches = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i)
+    if (!plain[i].is_hole) {
+      plain_patches += !plain[i].interior.empty();
+      screened_patches += !screened[i].interior.empty();
+    }
+  CHECK(plain_patches > 0);
+  CHECK(screened_patches == 0);
+  // Every class's screening and patch decision is sequential: both cores give the same.
+  const auto parallel =
+      extract_topological_boundaries(pipeline.points, pipeline.complex, pipeline.persistence,
+                                     Execution::parallel, {}, floor, normals);
+  REQUIRE(parallel.size() == screened.size());
+  for (std::size_t i = 0; i < screened.size(); ++i)
+    CHECK(same(screened[i], parallel[i]));
+  CHECK_THROWS_AS(extract_topological_boundaries(pipeline.points, pipeline.complex,
+                                                 pipeline.persistence, Execution::sequential, {},
+                                                 floor, Normal_vectors(n - 1, {0, 0, 1})),
                   std::invalid_argument);
 }

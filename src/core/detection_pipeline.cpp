@@ -120,7 +120,7 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
   internal::Topological_holes topology;
   if (options.method != Detection_method::feature) {
     topology = internal::find_topological_holes(
-        points, neighborhood, per_point.criteria,
+        points, neighborhood, per_point.criteria, per_point.normals,
         sampling_gap_factor(options, diagnostics.sampling_irregularity), options.reduction,
         execution, clock, 0.30, 0.55);
     if (!topology.completed)

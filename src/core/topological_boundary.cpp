@@ -9,6 +9,10 @@
 //    the polygon bounds, found without touching the rest of the cloud.
 // 4. The gaps of the projected patch: connected regions inside the polygon farther than
 //    epsilon / 2 from every point of it, each with its largest empty circle (Voronoi vertices).
+//    With normals and a minimal hole radius (DIFFERENCE, speed), steps 3-4 run only for the
+//    classes whose polygon holds a gap site nothing accounts for yet (Gap_record), smallest
+//    polygons first; the others take the gaps already found: a random cloud's thousands of
+//    sampling-gap classes grow no patch.
 // Then, once for all edges (DIFFERENCE, see match_holes): an essential cycle built from the
 // forest may enclose several holes (it is a sum of hole classes), and taking each cycle's
 // largest gap would report one hole twice and miss another. The holes are shared out by a
@@ -26,6 +30,7 @@
 #include <holes3d/internal/plane_projection.h>
 #include <holes3d/internal/surface_patch.h>
 
+#include "gap_sites.h"
 #include "parallel_for.h"
 #include "tree_path.h"
 
@@ -141,6 +146,9 @@ struct Cycle_analysis
   Topological_boundary boundary;
   Plane_frame frame;
   std::vector<Gap> gaps;
+  /// Per gap, when the class was screened: its index among the gaps found so far, the same
+  /// for every class that reuses it.
+  std::vector<std::uint32_t> gap_ids;
   double initial_length = 0;
 };
 
@@ -186,9 +194,9 @@ Region grow_region(const Point_coordinates& points, const Rips_complex_2& comple
       local);
 }
 
-Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
-                             const Rooted_forest& forest, Edge_id essential_edge,
-                             Point_marks& local)
+/// B_initial of an essential edge, its length and plane: all a class needs before its patch.
+Cycle_analysis outline_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
+                             const Rooted_forest& forest, Edge_id essential_edge)
 {
   Cycle_analysis analysis;
   Topological_boundary& result = analysis.boundary;
@@ -203,10 +211,19 @@ Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex
   const Plane_frame& frame = analysis.frame = fit_plane(points, initial);
   result.plane_point = result.centre = frame.origin;
   result.plane_normal = frame.normal;
+  return analysis;
+}
 
-  const Polygon_2 polygon = project_polygon(points, initial, frame);
-  const Region region = grow_region(points, complex, initial, frame, polygon, local);
-  result.interior.assign(region.ids.begin() + static_cast<std::ptrdiff_t>(m), region.ids.end());
+/// P_interior and the gaps of an outlined class.
+void find_cycle_gaps(const Point_coordinates& points, const Rips_complex_2& complex,
+                     Cycle_analysis& analysis, Point_marks& local)
+{
+  Topological_boundary& result = analysis.boundary;
+  const std::vector<Point_id>& initial = result.initial;
+  const Polygon_2 polygon = project_polygon(points, initial, analysis.frame);
+  const Region region = grow_region(points, complex, initial, analysis.frame, polygon, local);
+  result.interior.assign(region.ids.begin() + static_cast<std::ptrdiff_t>(initial.size()),
+                         region.ids.end());
   std::sort(result.interior.begin(), result.interior.end());
 
   // An empty circle of radius r > epsilon / 2 around c keeps every complex edge (projected
@@ -218,7 +235,6 @@ Cycle_analysis analyse_cycle(const Point_coordinates& points, const Rips_complex
   // fills it.
   analysis.gaps = internal::find_gaps(region.positions, region.ids, polygon, complex.epsilon() / 2,
                                       complex.epsilon());
-  return analysis;
 }
 
 /// Removes the gaps narrower than the mean of `min_hole_radius` over their rim (all of them
@@ -262,16 +278,27 @@ std::vector<std::uint32_t> match_holes(const std::vector<Cycle_analysis>& analys
       centres.push_back(analyses[i].frame.lift(gap.centre));
     }
   }
+  // A gap many classes reuse is one node: its rim is counted once, not once per pair of them.
+  std::vector<std::size_t> node(gaps.size());
+  std::unordered_map<std::uint32_t, std::size_t> node_of_id;
+  for (std::size_t i = 0, g = 0; i < analyses.size(); ++i)
+    for (std::size_t j = 0; j < analyses[i].gaps.size(); ++j, ++g)
+      node[g] = analyses[i].gap_ids.empty()
+                    ? g
+                    : node_of_id.emplace(analyses[i].gap_ids[j], g).first->second;
   std::unordered_map<Point_id, std::vector<std::size_t>> gaps_at;
   for (std::size_t g = 0; g < gaps.size(); ++g)
-    for (Point_id p : gaps[g]->rim)
-      gaps_at[p].push_back(g);
+    if (node[g] == g)
+      for (Point_id p : gaps[g]->rim)
+        gaps_at[p].push_back(g);
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> shared;
   for (const auto& entry : gaps_at)
     for (std::size_t a = 0; a < entry.second.size(); ++a)
       for (std::size_t b = a + 1; b < entry.second.size(); ++b)
         ++shared[{entry.second[a], entry.second[b]}];
   internal::Disjoint_sets<> holes(gaps.size());
+  for (std::size_t g = 0; g < gaps.size(); ++g)
+    holes.unite(g, node[g]);
   for (const auto& [pair, count] : shared)
     if (2 * count >= std::min(gaps[pair.first]->rim.size(), gaps[pair.second]->rim.size()) &&
         distance(centres[pair.first], centres[pair.second]) <
@@ -507,21 +534,29 @@ double cycle_length(const Point_coordinates& points, const std::vector<Point_id>
 /// cycle; B_min is in turn the incumbent of the constriction.
 void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
                         const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
-                        Cycle_analysis& analysis, const Gap& gap, Point_marks& local)
+                        Cycle_analysis& analysis, const Gap& gap, bool reused, Point_marks& local)
 {
   Topological_boundary& result = analysis.boundary;
   result.is_hole = true;
   result.empty_radius = gap.radius;
   result.centre = analysis.frame.lift(gap.centre);
+  const std::size_t m = result.initial.size();
   const Region region = grow_region(points, complex, result.initial, analysis.frame,
                                     project_polygon(points, result.initial, analysis.frame), local);
+  result.interior.assign(region.ids.begin() + static_cast<std::ptrdiff_t>(m), region.ids.end());
+  std::sort(result.interior.begin(), result.interior.end());
   for (std::uint32_t a = 0; a < region.ids.size(); ++a)
     local.set(region.ids[a], a);
   const Region_graph graph = make_region_graph(points, complex, region, gap.centre, local);
   // Region vertices are at least gap.radius from c and projected edges at most epsilon long,
-  // so no edge comes closer to c than this.
+  // so no edge comes closer to c than this. A gap another class found was measured in that
+  // class's plane: here its vertices may come closer.
+  double empty_radius = gap.radius;
+  if (reused)
+    for (const Point_2& x : region.positions)
+      empty_radius = std::min(empty_radius, std::sqrt(CGAL::squared_distance(x, gap.centre)));
   const double epsilon = complex.epsilon();
-  double inner = std::sqrt(std::max(0.0, gap.radius * gap.radius - epsilon * epsilon / 4));
+  double inner = std::sqrt(std::max(0.0, empty_radius * empty_radius - epsilon * epsilon / 4));
   std::vector<std::uint32_t> cycle =
       shortest_odd_cycle(graph, region.positions, gap.centre, inner, analysis.initial_length);
   if (cycle.empty()) {
@@ -549,12 +584,240 @@ void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& c
   local.clear();
 }
 
+/// What the gap sites tell of a class before its patch is grown.
+struct Class_screen
+{
+  /// The gap sites whose centre its projected polygon holds (boundary included).
+  std::vector<std::uint32_t> sites;
+  /// A vertex's normal more than 60 degrees off the polygon's plane: the surface does not lie
+  /// flat under the polygon (a tube's ring), so its projection may show a gap that no site's
+  /// tangent plane shows.
+  bool steep = false;
+};
+
+Class_screen screen_class(const Point_coordinates& points, const Normal_vectors& normals,
+                          const internal::Gap_sites& sites, const Cycle_analysis& analysis)
+{
+  constexpr double min_facing = 0.5; // cos 60 degrees
+  Class_screen screen;
+  const std::vector<Point_id>& initial = analysis.boundary.initial;
+  const Plane_frame& frame = analysis.frame;
+  std::array<double, 3> low = points[initial.front()], high = low;
+  double off_plane = 0;
+  for (Point_id p : initial) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      low[a] = std::min(low[a], points[p][a]);
+      high[a] = std::max(high[a], points[p][a]);
+    }
+    const internal::Vector_3& n = normals[p];
+    if (!(std::abs(internal::dot(n, frame.normal)) >= min_facing * std::sqrt(internal::dot(n, n))))
+      screen.steep = true;
+    const internal::Vector_3 d = {points[p][0] - frame.origin[0], points[p][1] - frame.origin[1],
+                                  points[p][2] - frame.origin[2]};
+    off_plane = std::max(off_plane, std::abs(internal::dot(d, frame.normal)));
+  }
+  if (screen.steep)
+    return screen;
+  const Polygon_2 polygon = project_polygon(points, initial, frame);
+  // A centre inside the polygon may stand off its plane (a cap): the box reaches as far along
+  // the normal as the polygon is wide.
+  const double reach =
+      std::hypot(polygon.x_max() - polygon.x_min(), polygon.y_max() - polygon.y_min()) + off_plane;
+  for (std::size_t a = 0; a < 3; ++a) {
+    low[a] -= reach * std::abs(frame.normal[a]) + off_plane;
+    high[a] += reach * std::abs(frame.normal[a]) + off_plane;
+  }
+  sites.for_each_in_box(low, high, [&](std::size_t s) {
+    if (polygon.contains(frame.project(sites[s].centre)))
+      screen.sites.push_back(static_cast<std::uint32_t>(s));
+  });
+  std::sort(screen.sites.begin(), screen.sites.end());
+  return screen;
+}
+
+/// A gap found in one class's patch, in 3D so that other classes can test it.
+struct Known_gap
+{
+  std::array<double, 3> centre;
+  double radius;
+  std::vector<Point_id> rim;
+};
+
+/// What the analysed classes have found: their gaps, and for each gap site whose centre one of
+/// their polygons holds, with its point in that patch, the gaps on whose rim the point lies
+/// (maybe none). A site's centre is in a gap's core (farther than epsilon / 2 from every
+/// point), which no complex edge reaches into: a polygon holding the centre holds the core,
+/// so its patch shows the gap. A class whose sites are all known therefore holds exactly the
+/// known gaps whose centres it encloses.
+class Gap_record
+{
+public:
+  explicit Gap_record(std::size_t sites) : entry_(sites, none) {}
+
+  bool knows(std::uint32_t site) const { return entry_[site] != none; }
+
+  bool explains(const std::vector<std::uint32_t>& sites) const
+  {
+    return std::all_of(sites.begin(), sites.end(), [&](std::uint32_t s) { return knows(s); });
+  }
+
+  /// The gaps of a class whose sites are all known, widest first.
+  void reuse(const Point_coordinates& points, Cycle_analysis& analysis,
+             const std::vector<std::uint32_t>& sites) const
+  {
+    std::vector<std::uint32_t> ids;
+    for (std::uint32_t s : sites)
+      ids.insert(ids.end(), entries_[entry_[s]].begin(), entries_[entry_[s]].end());
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    if (ids.empty())
+      return;
+    const Polygon_2 polygon = project_polygon(points, analysis.boundary.initial, analysis.frame);
+    std::vector<std::pair<double, std::uint32_t>> inside;
+    for (std::uint32_t id : ids)
+      if (polygon.has_odd_crossings(analysis.frame.project(gaps_[id].centre)))
+        inside.emplace_back(-gaps_[id].radius, id);
+    std::sort(inside.begin(), inside.end());
+    for (const auto& [negated_radius, id] : inside) {
+      analysis.gaps.push_back(
+          Gap{analysis.frame.project(gaps_[id].centre), -negated_radius, gaps_[id].rim});
+      analysis.gap_ids.push_back(id);
+    }
+  }
+
+  /// Records an analysed class's gaps and what its patch tells of its sites, and lets the
+  /// patch go (the minimal cycle's search grows it again).
+  void record(const internal::Gap_sites& all_sites, Cycle_analysis& analysis,
+              const std::vector<std::uint32_t>& sites)
+  {
+    const auto base = static_cast<std::uint32_t>(gaps_.size());
+    for (std::uint32_t t = 0; t < analysis.gaps.size(); ++t) {
+      const Gap& gap = analysis.gaps[t];
+      gaps_.push_back(Known_gap{analysis.frame.lift(gap.centre), gap.radius, gap.rim});
+      analysis.gap_ids.push_back(base + t);
+    }
+    const std::vector<Point_id>& interior = analysis.boundary.interior;
+    std::vector<Point_id> initial = analysis.boundary.initial;
+    std::sort(initial.begin(), initial.end());
+    for (std::uint32_t s : sites) {
+      const Point_id p = all_sites[s].point;
+      if (!std::binary_search(interior.begin(), interior.end(), p) &&
+          !std::binary_search(initial.begin(), initial.end(), p))
+        continue;
+      if (entry_[s] == none) {
+        entry_[s] = static_cast<std::uint32_t>(entries_.size());
+        entries_.emplace_back();
+      }
+      for (std::uint32_t t = 0; t < analysis.gaps.size(); ++t)
+        if (std::binary_search(analysis.gaps[t].rim.begin(), analysis.gaps[t].rim.end(), p))
+          entries_[entry_[s]].push_back(base + t);
+    }
+    analysis.boundary.interior = {};
+  }
+
+private:
+  std::vector<Known_gap> gaps_;
+  std::vector<std::uint32_t> entry_;
+  std::vector<std::vector<std::uint32_t>> entries_;
+};
+
+/// The gaps of every class, each class's patch grown only while the gap sites inside its
+/// polygon are not all known (see Gap_record); `reused` marks the classes given known gaps.
+/// False when `progress` stopped it.
+template <class InParts>
+bool screen_classes(const Point_coordinates& points, const Rips_complex_2& complex,
+                    const Rooted_forest& forest, const Persistence& persistence,
+                    const Normal_vectors& normals, const std::vector<double>& min_hole_radius,
+                    Execution execution, const std::function<bool(double)>& progress,
+                    const InParts& in_parts, Scratch& scratch,
+                    std::vector<Cycle_analysis>& analyses, std::vector<char>& reused)
+{
+  const std::size_t k = analyses.size();
+  constexpr double analysis_share = 0.9;
+  // The sites' disc: no wider than a kept gap (epsilon / 2, and min_hole_radius around the
+  // site less a margin: a gap's floor is the mean over its rim). A gap in a plane tilted
+  // from the tangent one looks narrower there, never wider.
+  constexpr double site_margin = 0.9;
+  std::vector<double> site_radius(points.size());
+  internal::parallel_for(points.size(), execution, [&](std::size_t p) {
+    double floor = min_hole_radius[p];
+    for (Point_id q : complex.neighbors(static_cast<Point_id>(p)))
+      floor = std::min(floor, min_hole_radius[q]);
+    site_radius[p] = std::max(site_margin * floor, complex.epsilon() / 2);
+  });
+  const internal::Gap_sites sites(points, complex, normals, site_radius, execution);
+  std::vector<Class_screen> screens(k);
+  constexpr double screen_share = 0.1;
+  if (!in_parts(0.0, screen_share, [&](std::size_t i) {
+        analyses[i] = outline_cycle(points, complex, forest, persistence.essential_edges[i]);
+        screens[i] = screen_class(points, normals, sites, analyses[i]);
+      }))
+    return {};
+  // Small polygons first: their patches are small, and the gaps they find stand for those of
+  // the larger classes around them. Patches grow in parallel batches; a class whose unknown
+  // sites a class of the batch will see waits for the next batch's decisions.
+  std::vector<std::uint32_t> order(k);
+  for (std::uint32_t i = 0; i < k; ++i)
+    order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return std::make_pair(analyses[a].boundary.initial.size(), a) <
+           std::make_pair(analyses[b].boundary.initial.size(), b);
+  });
+  Gap_record record(sites.size());
+  std::vector<char> pending(sites.size(), 0);
+  std::vector<std::uint32_t> waiting, analysed, reusing;
+  constexpr std::size_t batch = 256;
+  for (std::size_t next = 0; next < k || !waiting.empty();) {
+    analysed.clear();
+    reusing.clear();
+    for (std::uint32_t i : waiting)
+      (record.explains(screens[i].sites) ? reusing : analysed).push_back(i);
+    waiting.clear();
+    while (next < k && analysed.size() < batch) {
+      const std::uint32_t i = order[next++];
+      const std::vector<std::uint32_t>& own = screens[i].sites;
+      if (screens[i].steep) {
+        analysed.push_back(i);
+      } else if (record.explains(own)) {
+        reusing.push_back(i);
+      } else if (std::all_of(own.begin(), own.end(),
+                             [&](std::uint32_t s) { return pending[s] || record.knows(s); })) {
+        waiting.push_back(i);
+      } else {
+        analysed.push_back(i);
+        for (std::uint32_t s : own)
+          pending[s] = 1;
+      }
+    }
+    internal::parallel_for(analysed.size() + reusing.size(), execution, [&](std::size_t j) {
+      if (j < analysed.size()) {
+        find_cycle_gaps(points, complex, analyses[analysed[j]], scratch.local());
+        drop_sampling_gaps(analyses[analysed[j]], min_hole_radius);
+      } else {
+        const std::uint32_t i = reusing[j - analysed.size()];
+        record.reuse(points, analyses[i], screens[i].sites);
+        reused[i] = 1;
+      }
+    });
+    for (std::uint32_t i : analysed) {
+      record.record(sites, analyses[i], screens[i].sites);
+      for (std::uint32_t s : screens[i].sites)
+        pending[s] = 0;
+    }
+    if (progress && !progress(screen_share + (analysis_share - screen_share) *
+                                                 double(next - waiting.size()) / double(k)))
+      return false;
+  }
+  return true;
+}
+
 } // namespace
 
 std::vector<Topological_boundary> extract_topological_boundaries(
     const Point_coordinates& points, const Rips_complex_2& complex, const Persistence& persistence,
     Execution execution, const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
-    const std::vector<double>& min_hole_radius, const std::function<bool(double)>& progress)
+    const std::vector<double>& min_hole_radius, const Normal_vectors& normals,
+    const std::function<bool(double)>& progress)
 {
   if (points.size() != complex.number_of_vertices())
     throw std::invalid_argument("extract_topological_boundaries: the cloud has " +
@@ -575,6 +838,10 @@ std::vector<Topological_boundary> extract_topological_boundaries(
     throw std::invalid_argument(
         "extract_topological_boundaries: " + std::to_string(min_hole_radius.size()) +
         " minimal hole radii for " + std::to_string(points.size()) + " points");
+  if (!normals.empty() && normals.size() != points.size())
+    throw std::invalid_argument(
+        "extract_topological_boundaries: " + std::to_string(normals.size()) + " normals for " +
+        std::to_string(points.size()) + " points");
   for (const std::array<Point_id, 2>& pair : shortcut_vertices)
     for (Point_id q : pair)
       if (q >= points.size())
@@ -589,10 +856,8 @@ std::vector<Topological_boundary> extract_topological_boundaries(
     if (!forest.same_tree(complex.edges()[e].u, complex.edges()[e].v))
       throw std::invalid_argument("extract_topological_boundaries: essential edge " +
                                   std::to_string(e) + " joins two trees of the forest");
-  // In tenths, each in parallel, progress reported between them: the analyses take nearly all
-  // the time (every class grows its patch; only matched ones search a minimal cycle).
+  // In tenths, each in parallel, progress reported between them.
   constexpr std::size_t parts = 10;
-  constexpr double analysis_share = 0.9;
   const auto in_parts = [&](double done, double share, const auto& body) {
     for (std::size_t part = 0; part < parts; ++part) {
       const std::size_t begin = k * part / parts, end = k * (part + 1) / parts;
@@ -603,19 +868,28 @@ std::vector<Topological_boundary> extract_topological_boundaries(
     return true;
   };
   std::vector<Cycle_analysis> analyses(k);
+  std::vector<char> reused(k, 0);
   Scratch scratch([&points] { return Point_marks(points.size()); });
-  if (!in_parts(0.0, analysis_share, [&](std::size_t i) {
-        analyses[i] =
-            analyse_cycle(points, complex, forest, persistence.essential_edges[i], scratch.local());
-        drop_sampling_gaps(analyses[i], min_hole_radius);
-      }))
-    return {};
+  constexpr double analysis_share = 0.9;
+  if (normals.empty() || min_hole_radius.empty()) {
+    // Every class grows its patch; only matched ones search a minimal cycle.
+    if (!in_parts(0.0, analysis_share, [&](std::size_t i) {
+          analyses[i] = outline_cycle(points, complex, forest, persistence.essential_edges[i]);
+          find_cycle_gaps(points, complex, analyses[i], scratch.local());
+          drop_sampling_gaps(analyses[i], min_hole_radius);
+        }))
+      return {};
+  } else {
+    if (!screen_classes(points, complex, forest, persistence, normals, min_hole_radius, execution,
+                        progress, in_parts, scratch, analyses, reused))
+      return {};
+  }
   const std::vector<std::uint32_t> matched = match_holes(analyses);
   std::vector<Topological_boundary> boundaries(k);
   if (!in_parts(analysis_share, 1 - analysis_share, [&](std::size_t i) {
         if (matched[i] != none)
           find_minimal_cycle(points, complex, shortcut_vertices, analyses[i],
-                             analyses[i].gaps[matched[i]], scratch.local());
+                             analyses[i].gaps[matched[i]], reused[i] != 0, scratch.local());
         boundaries[i] = std::move(analyses[i].boundary);
         analyses[i] = Cycle_analysis();
       }))

@@ -11,6 +11,7 @@ namespace holes3d::internal {
 Topological_holes find_topological_holes(const Point_coordinates& points,
                                          const Neighborhood& neighborhood,
                                          const std::vector<Boundary_criteria>& criteria,
+                                         const Normal_vectors& normals,
                                          double min_hole_radius_factor, Reduction reduction,
                                          Execution execution, Stage_clock& clock, double fraction,
                                          double share)
@@ -34,13 +35,22 @@ Topological_holes find_topological_holes(const Point_coordinates& points,
     shortcuts[p] = criteria[p].max_angle_vertices;
     min_hole_radius[p] = min_hole_radius_factor * criteria[p].mean_distance;
   }
+  // The screening of the classes by gap sites costs a pass over the cloud and its batches'
+  // barriers; it pays where the classes are many (a 100k-point uniform plane, 5022 classes:
+  // cycles 3.2 -> 1.0 s), not on scenes of a few hundred to 1500 (5-14 % slower).
+  constexpr std::size_t min_classes_to_screen = 2000;
+  const Normal_vectors no_normals;
+  const Normal_vectors& screen_normals =
+      persistence.essential_edges.size() >= min_classes_to_screen ? normals : no_normals;
   bool cancelled = false;
-  result.cycles = extract_topological_boundaries(
-      points, complex, persistence, execution, shortcuts, min_hole_radius, [&](double done) {
-        // Short of the share's end, which the next stage announces.
-        cancelled = !clock.advance(fraction + (0.55 + 0.44 * done) * share);
-        return !cancelled;
-      });
+  result.cycles = extract_topological_boundaries(points, complex, persistence, execution, shortcuts,
+                                                 min_hole_radius, screen_normals, [&](double done) {
+                                                   // Short of the share's end, which the next stage
+                                                   // announces.
+                                                   cancelled = !clock.advance(
+                                                       fraction + (0.55 + 0.44 * done) * share);
+                                                   return !cancelled;
+                                                 });
   if (cancelled)
     return result;
   result.cycles.erase(std::remove_if(result.cycles.begin(), result.cycles.end(),

@@ -28,6 +28,7 @@ struct Topological_holes
 Topological_holes find_topological_holes(const Point_coordinates& points,
                                          const Neighborhood& neighborhood,
                                          const std::vector<Boundary_criteria>& criteria,
+                                         const Normal_vectors& normals,
                                          double min_hole_radius_factor, Reduction reduction,
                                          Execution execution, Stage_clock& clock, double fraction,
                                          double share);

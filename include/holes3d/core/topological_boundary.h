@@ -2,6 +2,7 @@
 #ifndef HOLES3D_CORE_TOPOLOGICAL_BOUNDARY_H
 #define HOLES3D_CORE_TOPOLOGICAL_BOUNDARY_H
 
+#include <holes3d/core/normals.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
 #include <holes3d/core/types.h>
@@ -21,7 +22,8 @@ struct Topological_boundary
   std::vector<Point_id> initial;
   /// Points whose projection on the fitted plane lies inside the projected B_initial (even-odd
   /// rule, boundary included), reached from B_initial through such points: the surface patch
-  /// B_initial bounds. Sorted; B_initial excluded.
+  /// B_initial bounds. Sorted; B_initial excluded. Empty for a class that is no hole when the
+  /// classes were screened (normals given).
   std::vector<Point_id> interior;
   /// B_min: the shortest cycle of the region graph (complex edges among initial + interior)
   /// winding once around the hole centre; vertices in loop order. Empty when not a hole.
@@ -51,20 +53,23 @@ struct Topological_boundary
 /// (one pair per point: its max-angle vertices), constrict each B_min (section 5); a point's
 /// own id in its pair means no vertex. `min_hole_radius`, when not empty (one radius per
 /// point), rejects the gaps narrower than its mean over their rim before the holes are shared
-/// out: gaps of the sampling, which no Dijkstra search then visits. `progress`, when given, is
+/// out: gaps of the sampling, which no Dijkstra search then visits. `normals`, when given with
+/// `min_hole_radius` (one per point), screen the classes first: a class grows its patch only
+/// while the points that may border a kept gap (an empty disc in their tangent plane) inside
+/// its polygon are not all accounted for by smaller classes' patches, and takes the gaps those
+/// found otherwise; a class that is no hole then keeps no interior. `progress`, when given, is
 /// called on the calling thread after each tenth of the work with the fraction done, in (0, 1];
 /// returning false stops the extraction, which then returns no boundaries.
 /// \throws std::invalid_argument if the cloud is not the complex's, or `persistence` names edges
 ///         the complex does not have or an essential edge whose ends the forest does not join,
 ///         or shortcut_vertices is neither empty nor one pair of point ids per point, or
-///         min_hole_radius neither empty nor one radius per point.
-std::vector<Topological_boundary>
-extract_topological_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
-                               const Persistence& persistence,
-                               Execution execution = Execution::sequential,
-                               const std::vector<std::array<Point_id, 2>>& shortcut_vertices = {},
-                               const std::vector<double>& min_hole_radius = {},
-                               const std::function<bool(double)>& progress = {});
+///         min_hole_radius or normals neither empty nor one per point.
+std::vector<Topological_boundary> extract_topological_boundaries(
+    const Point_coordinates& points, const Rips_complex_2& complex, const Persistence& persistence,
+    Execution execution = Execution::sequential,
+    const std::vector<std::array<Point_id, 2>>& shortcut_vertices = {},
+    const std::vector<double>& min_hole_radius = {}, const Normal_vectors& normals = {},
+    const std::function<bool(double)>& progress = {});
 
 } // namespace holes3d
 
