@@ -254,6 +254,8 @@ void drop_sampling_gaps(Cycle_analysis& analysis, const std::vector<double>& min
   };
   analysis.gaps.erase(std::remove_if(analysis.gaps.begin(), analysis.gaps.end(), narrow),
                       analysis.gaps.end());
+  // The dropped gaps' room too: 2.4 million of them (117 MB) on a 1M-point uniform plane.
+  analysis.gaps.shrink_to_fit();
 }
 
 /// Shares the holes out among the essential edges: a maximum matching of essential edges to
@@ -528,6 +530,37 @@ double cycle_length(const Point_coordinates& points, const std::vector<Point_id>
   return length;
 }
 
+/// Turns the region's projection about the gap's centre so that the ray towards +x meets the
+/// rim where it is farthest: every winding cycle crosses the ray whatever its direction, but
+/// the search starts from each crossing edge whose belt length is below the best cycle, and
+/// beyond the far rim of an elongated hole the belt lengths are already close to it.
+void point_ray_at_far_rim(Region& region, const Gap& gap, const Point_marks& local)
+{
+  double farthest = 0;
+  Point_2 far = gap.centre;
+  for (Point_id p : gap.rim) {
+    const std::uint32_t a = local[p];
+    if (a == Point_marks::unseen || a == Point_marks::outside)
+      continue;
+    const Point_2& x = region.positions[a];
+    const double d = CGAL::squared_distance(x, gap.centre);
+    // Ties by position, not by id: the same direction whatever the points' order.
+    if (d > farthest || (d == farthest && farthest > 0 && x < far)) {
+      farthest = d;
+      far = x;
+    }
+  }
+  if (!(farthest > 0))
+    return;
+  const double length = std::sqrt(farthest);
+  const double cos = (far.x() - gap.centre.x()) / length;
+  const double sin = (far.y() - gap.centre.y()) / length;
+  for (Point_2& x : region.positions) {
+    const double dx = x.x() - gap.centre.x(), dy = x.y() - gap.centre.y();
+    x = Point_2(gap.centre.x() + cos * dx + sin * dy, gap.centre.y() - sin * dx + cos * dy);
+  }
+}
+
 /// B_min around the centre of the matched gap, and its constriction when shortcut vertices are
 /// given. B_initial is a closed walk of the region graph crossing the ray an odd number of times
 /// (the centre is inside the polygon): it is the incumbent, replaced only by a strictly shorter
@@ -541,12 +574,13 @@ void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& c
   result.empty_radius = gap.radius;
   result.centre = analysis.frame.lift(gap.centre);
   const std::size_t m = result.initial.size();
-  const Region region = grow_region(points, complex, result.initial, analysis.frame,
-                                    project_polygon(points, result.initial, analysis.frame), local);
+  Region region = grow_region(points, complex, result.initial, analysis.frame,
+                              project_polygon(points, result.initial, analysis.frame), local);
   result.interior.assign(region.ids.begin() + static_cast<std::ptrdiff_t>(m), region.ids.end());
   std::sort(result.interior.begin(), result.interior.end());
   for (std::uint32_t a = 0; a < region.ids.size(); ++a)
     local.set(region.ids[a], a);
+  point_ray_at_far_rim(region, gap, local);
   const Region_graph graph = make_region_graph(points, complex, region, gap.centre, local);
   // Region vertices are at least gap.radius from c and projected edges at most epsilon long,
   // so no edge comes closer to c than this. A gap another class found was measured in that
