@@ -1,5 +1,6 @@
 #include "gap_sites.h"
 
+#include <holes3d/internal/plane_projection.h>
 #include <holes3d/internal/vector_3.h>
 
 #include "parallel_for.h"
@@ -112,6 +113,45 @@ Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& comp
     return std::tie(a.centre[0], a.point, a.centre[1], a.centre[2]) <
            std::tie(b.centre[0], b.point, b.centre[1], b.centre[2]);
   });
+}
+
+} // namespace holes3d::internal
+
+namespace holes3d::internal {
+
+bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_complex_2& complex,
+                              const Normal_vectors& normals,
+                              const std::vector<double>& min_hole_radius, double margin,
+                              const Gap_site& site, Point_marks& marks)
+{
+  const double epsilon = complex.epsilon();
+  const double reach = 4 * epsilon, whole = 0.6 * reach;
+  const Tangent_plane plane = tangent_plane(normals[site.point]);
+  if (!(std::abs(dot(plane.e1, plane.e1) - 1) < 1e-6))
+    return false;
+  Plane_frame frame;
+  frame.origin = site.centre;
+  frame.normal = cross(plane.e1, plane.e2);
+  frame.e1 = plane.e1;
+  frame.e2 = plane.e2;
+  const Polygon_2 square({Point_2(-reach, -reach), Point_2(reach, -reach), Point_2(reach, reach),
+                          Point_2(-reach, reach)});
+  const Projected_points patch = grow_patch(
+      points, {site.point}, frame, square, [&complex](Point_id p) { return complex.neighbors(p); },
+      marks, [&](Point_id q) { return squared_distance(points[q], site.centre) <= reach * reach; });
+  for (const Gap& gap : find_gaps(patch.positions, patch.ids, square, epsilon / 2, epsilon)) {
+    if (!std::binary_search(gap.rim.begin(), gap.rim.end(), site.point))
+      continue;
+    double floor = 0;
+    for (Point_id q : gap.rim) {
+      if (squared_distance(points[q], site.centre) > whole * whole)
+        return false;
+      floor += min_hole_radius[q];
+    }
+    if (!(gap.radius < margin * floor / double(gap.rim.size())))
+      return false;
+  }
+  return true;
 }
 
 } // namespace holes3d::internal

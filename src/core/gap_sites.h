@@ -7,6 +7,7 @@
 #include <holes3d/core/normals.h>
 #include <holes3d/core/rips_complex_2.h>
 #include <holes3d/core/types.h>
+#include <holes3d/internal/surface_patch.h>
 
 #include <algorithm>
 #include <array>
@@ -53,6 +54,15 @@ private:
   /// By centre x, then point and centre.
   std::vector<Gap_site> sites_;
 };
+
+/// Whether no class can keep a gap at `site`: in the site's tangent plane, among the points
+/// within 4 epsilon of its centre, every gap its point borders ends within 2.4 epsilon and is
+/// narrower than `margin` x the mean min_hole_radius over its rim. A plane tilted from the
+/// tangent one shows such a gap narrower still.
+bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_complex_2& complex,
+                              const Normal_vectors& normals,
+                              const std::vector<double>& min_hole_radius, double margin,
+                              const Gap_site& site, Point_marks& marks);
 
 } // namespace holes3d::internal
 

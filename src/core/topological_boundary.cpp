@@ -690,6 +690,15 @@ public:
 
   bool knows(std::uint32_t site) const { return entry_[site] != none; }
 
+  /// Records that no kept gap lies at a site.
+  void know_no_gap(std::uint32_t site)
+  {
+    if (entry_[site] != none)
+      return;
+    entry_[site] = static_cast<std::uint32_t>(entries_.size());
+    entries_.emplace_back();
+  }
+
   bool explains(const std::vector<std::uint32_t>& sites) const
   {
     return std::all_of(sites.begin(), sites.end(), [&](std::uint32_t s) { return knows(s); });
@@ -798,6 +807,16 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
            std::make_pair(analyses[b].boundary.initial.size(), b);
   });
   Gap_record record(sites.size());
+  // Most sites border only gaps of the sampling, which a small patch around them shows: those
+  // are known before any class's patch.
+  std::vector<char> narrow_only(sites.size());
+  internal::parallel_for(sites.size(), execution, [&](std::size_t s) {
+    narrow_only[s] = internal::borders_only_narrow_gaps(points, complex, normals, min_hole_radius,
+                                                        site_margin, sites[s], scratch.local());
+  });
+  for (std::uint32_t s = 0; s < sites.size(); ++s)
+    if (narrow_only[s])
+      record.know_no_gap(s);
   std::vector<char> pending(sites.size(), 0);
   std::vector<std::uint32_t> waiting, analysed, reusing;
   constexpr std::size_t batch = 256;
