@@ -691,13 +691,7 @@ public:
   bool knows(std::uint32_t site) const { return entry_[site] != none; }
 
   /// Records that no kept gap lies at a site.
-  void know_no_gap(std::uint32_t site)
-  {
-    if (entry_[site] != none)
-      return;
-    entry_[site] = static_cast<std::uint32_t>(entries_.size());
-    entries_.emplace_back();
-  }
+  void know_no_gap(std::uint32_t site) { entry(site); }
 
   bool explains(const std::vector<std::uint32_t>& sites) const
   {
@@ -747,18 +741,25 @@ public:
       if (!std::binary_search(interior.begin(), interior.end(), p) &&
           !std::binary_search(initial.begin(), initial.end(), p))
         continue;
-      if (entry_[s] == none) {
-        entry_[s] = static_cast<std::uint32_t>(entries_.size());
-        entries_.emplace_back();
-      }
+      std::vector<std::uint32_t>& gaps_here = entry(s);
       for (std::uint32_t t = 0; t < analysis.gaps.size(); ++t)
         if (std::binary_search(analysis.gaps[t].rim.begin(), analysis.gaps[t].rim.end(), p))
-          entries_[entry_[s]].push_back(base + t);
+          gaps_here.push_back(base + t);
     }
     analysis.boundary.interior = {};
   }
 
 private:
+  /// The known gaps at a site, made known (with none) if it was not.
+  std::vector<std::uint32_t>& entry(std::uint32_t site)
+  {
+    if (entry_[site] == none) {
+      entry_[site] = static_cast<std::uint32_t>(entries_.size());
+      entries_.emplace_back();
+    }
+    return entries_[entry_[site]];
+  }
+
   std::vector<Known_gap> gaps_;
   std::vector<std::uint32_t> entry_;
   std::vector<std::vector<std::uint32_t>> entries_;
@@ -795,7 +796,7 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
         analyses[i] = outline_cycle(points, complex, forest, persistence.essential_edges[i]);
         screens[i] = screen_class(points, normals, sites, analyses[i]);
       }))
-    return {};
+    return false;
   // Small polygons first: their patches are small, and the gaps they find stand for those of
   // the larger classes around them. Patches grow in parallel batches; a class whose unknown
   // sites a class of the batch will see waits for the next batch's decisions.
