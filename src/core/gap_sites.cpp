@@ -15,18 +15,12 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-struct Tangent_plane
+/// A normal make_tangent_frame takes: the boundary criteria have framed every point's normal
+/// by now, but the front end's caller may pass any.
+bool usable(const Vector_3& normal)
 {
-  Vector_3 e1, e2;
-};
-
-Tangent_plane tangent_plane(const Vector_3& normal)
-{
-  const Vector_3 n = normalized(normal);
-  Vector_3 axis = {0, 0, 0};
-  axis[std::abs(n[0]) < 0.9 ? 0 : 1] = 1;
-  const Vector_3 e1 = normalized(cross(n, axis));
-  return {e1, cross(n, e1)};
+  const double length = std::sqrt(dot(normal, normal));
+  return length > 0 && std::isfinite(length);
 }
 
 /// The middle directions (angles in the tangent plane) of the arcs of directions theta in
@@ -35,14 +29,14 @@ Tangent_plane tangent_plane(const Vector_3& normal)
 /// projected distance d and angle phi is inside the disc towards theta exactly when
 /// d < 2 r cos(theta - phi): it blocks the directions within acos(d / 2r) of phi.
 std::vector<double> free_directions(const Point_coordinates& points,
-                                    const std::vector<Point_id>& near, const Tangent_plane& plane,
+                                    const std::vector<Point_id>& near, const Tangent_frame& plane,
                                     Point_id p, double r)
 {
   std::vector<std::pair<double, double>> arcs;
   for (Point_id q : near) {
     const Vector_3 d = {points[q][0] - points[p][0], points[q][1] - points[p][1],
                         points[q][2] - points[p][2]};
-    const double x = dot(d, plane.e1), y = dot(d, plane.e2);
+    const double x = dot(d, plane.u), y = dot(d, plane.v);
     const double length = std::sqrt(x * x + y * y);
     // A point on p or on its normal line has no direction; one beyond 2r meets no such disc.
     if (!(length > 0) || length >= 2 * r)
@@ -56,13 +50,16 @@ std::vector<double> free_directions(const Point_coordinates& points,
   if (arcs.empty())
     return {std::nan("")};
   std::sort(arcs.begin(), arcs.end());
-  // One turn from the first arc's start; the arcs again one turn later close it.
+  // One turn from the first arc's start, which the arcs that pass 2 pi cover at first, and
+  // the arcs again one turn later close.
+  double reach = arcs.front().second;
+  for (const auto& [start, stop] : arcs)
+    reach = std::max(reach, stop - 2 * pi);
   const std::size_t count = arcs.size();
   for (std::size_t i = 0; i < count; ++i)
     arcs.emplace_back(arcs[i].first + 2 * pi, arcs[i].second + 2 * pi);
   std::vector<double> directions;
   const double end = arcs.front().first + 2 * pi;
-  double reach = arcs.front().second;
   for (std::size_t i = 1; i < arcs.size() && reach < end; ++i) {
     // Two arcs that only touch leave a free direction: the test errs towards sites.
     if (arcs[i].first >= reach)
@@ -86,7 +83,12 @@ Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& comp
     for (std::size_t p = b * block; p < std::min(n, (b + 1) * block); ++p) {
       const auto id = static_cast<Point_id>(p);
       const double r = radius[p];
-      const Tangent_plane plane = tangent_plane(normals[p]);
+      // Without a tangent plane no direction is blocked: a site at the point itself.
+      if (!usable(normals[p])) {
+        found[b].push_back(Gap_site{id, points[p]});
+        continue;
+      }
+      const Tangent_frame plane = make_tangent_frame(normals[p]);
       const auto neighbors = complex.neighbors(id);
       near.assign(neighbors.begin(), neighbors.end());
       if (free_directions(points, near, plane, id, r).empty())
@@ -102,7 +104,7 @@ Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& comp
         Gap_site site{id, points[p]};
         if (!std::isnan(theta))
           for (std::size_t a = 0; a < 3; ++a)
-            site.centre[a] += r * (std::cos(theta) * plane.e1[a] + std::sin(theta) * plane.e2[a]);
+            site.centre[a] += r * (std::cos(theta) * plane.u[a] + std::sin(theta) * plane.v[a]);
         found[b].push_back(site);
       }
     }
@@ -115,9 +117,13 @@ Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& comp
   });
 }
 
-} // namespace holes3d::internal
-
-namespace holes3d::internal {
+double rim_floor(const Gap& gap, const std::vector<double>& min_hole_radius)
+{
+  double sum = 0;
+  for (Point_id p : gap.rim)
+    sum += min_hole_radius[p];
+  return sum / double(gap.rim.size());
+}
 
 bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_complex_2& complex,
                               const Normal_vectors& normals,
@@ -126,14 +132,10 @@ bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_comple
 {
   const double epsilon = complex.epsilon();
   const double reach = 4 * epsilon, whole = 0.6 * reach;
-  const Tangent_plane plane = tangent_plane(normals[site.point]);
-  if (!(std::abs(dot(plane.e1, plane.e1) - 1) < 1e-6))
+  if (!usable(normals[site.point]))
     return false;
-  Plane_frame frame;
-  frame.origin = site.centre;
-  frame.normal = cross(plane.e1, plane.e2);
-  frame.e1 = plane.e1;
-  frame.e2 = plane.e2;
+  const Tangent_frame plane = make_tangent_frame(normals[site.point]);
+  const Plane_frame frame{site.centre, plane.normal, plane.u, plane.v};
   const Polygon_2 square({Point_2(-reach, -reach), Point_2(reach, -reach), Point_2(reach, reach),
                           Point_2(-reach, reach)});
   const Projected_points patch = grow_patch(
@@ -142,13 +144,10 @@ bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_comple
   for (const Gap& gap : find_gaps(patch.positions, patch.ids, square, epsilon / 2, epsilon)) {
     if (!std::binary_search(gap.rim.begin(), gap.rim.end(), site.point))
       continue;
-    double floor = 0;
-    for (Point_id q : gap.rim) {
+    for (Point_id q : gap.rim)
       if (squared_distance(points[q], site.centre) > whole * whole)
         return false;
-      floor += min_hole_radius[q];
-    }
-    if (!(gap.radius < margin * floor / double(gap.rim.size())))
+    if (!(gap.radius < margin * rim_floor(gap, min_hole_radius)))
       return false;
   }
   return true;

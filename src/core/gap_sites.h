@@ -55,6 +55,10 @@ private:
   std::vector<Gap_site> sites_;
 };
 
+/// The mean of min_hole_radius over a gap's rim: the floor below which the cycles stage drops
+/// the gap as one of the sampling.
+double rim_floor(const Gap& gap, const std::vector<double>& min_hole_radius);
+
 /// Whether no class can keep a gap at `site`: in the site's tangent plane, among the points
 /// within 4 epsilon of its centre, every gap its point borders ends within 2.4 epsilon and is
 /// narrower than `margin` x the mean min_hole_radius over its rim. A plane tilted from the

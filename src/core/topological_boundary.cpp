@@ -247,10 +247,7 @@ void drop_sampling_gaps(Cycle_analysis& analysis, const std::vector<double>& min
   if (min_hole_radius.empty())
     return;
   const auto narrow = [&](const Gap& gap) {
-    double sum = 0;
-    for (Point_id p : gap.rim)
-      sum += min_hole_radius[p];
-    return gap.radius < sum / double(gap.rim.size());
+    return gap.radius < internal::rim_floor(gap, min_hole_radius);
   };
   analysis.gaps.erase(std::remove_if(analysis.gaps.begin(), analysis.gaps.end(), narrow),
                       analysis.gaps.end());

@@ -43,14 +43,13 @@ Topological_holes find_topological_holes(const Point_coordinates& points,
   const Normal_vectors& screen_normals =
       persistence.essential_edges.size() >= min_classes_to_screen ? normals : no_normals;
   bool cancelled = false;
+  const auto progress = [&](double done) {
+    // Short of the share's end, which the next stage announces.
+    cancelled = !clock.advance(fraction + (0.55 + 0.44 * done) * share);
+    return !cancelled;
+  };
   result.cycles = extract_topological_boundaries(points, complex, persistence, execution, shortcuts,
-                                                 min_hole_radius, screen_normals, [&](double done) {
-                                                   // Short of the share's end, which the next stage
-                                                   // announces.
-                                                   cancelled = !clock.advance(
-                                                       fraction + (0.55 + 0.44 * done) * share);
-                                                   return !cancelled;
-                                                 });
+                                                 min_hole_radius, screen_normals, progress);
   if (cancelled)
     return result;
   result.cycles.erase(std::remove_if(result.cycles.begin(), result.cycles.end(),
