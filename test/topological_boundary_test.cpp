@@ -14,6 +14,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 using namespace holes3d;
 
@@ -61,6 +62,16 @@ bool is_closed_chain(const Pipeline& pipeline, const std::vector<Point_id>& loop
 
 using test::winding_number;
 
+/// The boundary of a cloud with one essential class.
+Topological_boundary only_boundary(const Pipeline& pipeline)
+{
+  REQUIRE(pipeline.persistence.essential_edges.size() == 1);
+  auto boundaries =
+      extract_topological_boundaries(pipeline.points, pipeline.complex, pipeline.persistence);
+  REQUIRE(boundaries.size() == 1);
+  return std::move(boundaries[0]);
+}
+
 bool same(const Topological_boundary& a, const Topological_boundary& b)
 {
   return a.essential_edge == b.essential_edge && a.initial == b.initial &&
@@ -78,12 +89,7 @@ TEST_CASE("extract_topological_boundaries: the minimal cycle of a plane hole hug
   const test::Disc hole{10, 10, radius};
   const Pipeline pipeline = run_pipeline(test::plane_with_holes(20, h, {hole}));
   const double s = pipeline.neighborhood.scale.average_spacing;
-  REQUIRE(pipeline.persistence.essential_edges.size() == 1);
-
-  const auto boundaries =
-      extract_topological_boundaries(pipeline.points, pipeline.complex, pipeline.persistence);
-  REQUIRE(boundaries.size() == 1);
-  const Topological_boundary& b = boundaries[0];
+  const Topological_boundary b = only_boundary(pipeline);
   CHECK(b.essential_edge == pipeline.persistence.essential_edges[0]);
   REQUIRE(b.is_hole);
   CHECK(std::abs(b.plane_normal[2]) == Approx(1));
@@ -354,4 +360,27 @@ TEST_CASE("extract_topological_boundaries: screening the classes by gap sites ke
                                                  pipeline.persistence, Execution::sequential, {},
                                                  floor, Normal_vectors(n - 1, {0, 0, 1})),
                   std::invalid_argument);
+}
+
+TEST_CASE("extract_topological_boundaries: the minimal cycle of a long slot hugs its rim",
+          "[cycles]")
+{
+  // A stadium 24 long and 3 wide: the search's bounds about the centre are weakest here.
+  const double h = 1, half_width = 1.5, x0 = 8, x1 = 32, y = 8;
+  std::vector<test::Disc> slot;
+  for (double x = x0; x <= x1; x += 0.5)
+    slot.push_back({x, y, half_width});
+  const Pipeline pipeline = run_pipeline(test::plane_with_holes(40, h, slot, 3));
+  const double s = pipeline.neighborhood.scale.average_spacing;
+  const Topological_boundary b = only_boundary(pipeline);
+  REQUIRE(b.is_hole);
+  REQUIRE(is_closed_chain(pipeline, b.minimal));
+  CHECK(std::abs(winding_number(pipeline.points, b.minimal, (x0 + x1) / 2, y)) == 1);
+  for (Point_id p : b.minimal) {
+    const auto& q = pipeline.points[p];
+    const double along = std::clamp(q[0], x0, x1);
+    CHECK(std::hypot(q[0] - along, q[1] - y) - half_width <= 2 * s);
+  }
+  const double stadium = 2 * (x1 - x0) + 2 * 3.14159265358979323846 * half_width;
+  CHECK(loop_length(pipeline, b.minimal) <= 1.1 * stadium);
 }

@@ -30,6 +30,7 @@
 #include <holes3d/internal/plane_projection.h>
 #include <holes3d/internal/surface_patch.h>
 
+#include "enclosure_bound.h"
 #include "gap_sites.h"
 #include "parallel_for.h"
 #include "tree_path.h"
@@ -60,6 +61,7 @@ using internal::distance;
 using internal::fit_plane;
 using internal::Gap;
 using internal::Kernel;
+using internal::pi;
 using internal::Plane_frame;
 using internal::Point_2;
 using internal::Polygon_2;
@@ -338,18 +340,61 @@ std::vector<std::uint32_t> match_holes(const std::vector<Cycle_analysis>& analys
 /// tangents and the far arc.
 double belt_length(double rho, double inner)
 {
-  constexpr double pi = 3.14159265358979323846;
   if (rho <= inner)
     return 2 * pi * inner;
   return 2 * std::sqrt(rho * rho - inner * inner) + 2 * inner * (pi - std::acos(inner / rho));
+}
+
+/// A vertex seen from c: its angle from the ray in (0, 2 pi] (on the ray it lies below it, as
+/// the crossing rule says), its tangent's length to the disc of radius `inner` about c and the
+/// angle the tangent point makes with it.
+struct Around_centre
+{
+  Around_centre() = default;
+  Around_centre(const Point_2& x, const Point_2& c, double inner)
+  {
+    const double dx = x.x() - c.x(), dy = x.y() - c.y();
+    theta = std::atan2(dy, dx);
+    if (dy > 0)
+      theta = std::max(theta, std::numeric_limits<double>::min());
+    else if (theta <= 0)
+      theta += 2 * pi;
+    const double rho = std::max(std::hypot(dx, dy), inner);
+    tangent = std::sqrt(rho * rho - inner * inner);
+    alpha = rho > 0 ? std::acos(std::min(1.0, inner / rho)) : pi / 2;
+  }
+  double theta = 0;
+  double tangent = 0;
+  double alpha = 0;
+};
+
+/// A lower bound on the rest of a walk at b in `layer` that must end at s in layer 1. The
+/// walk so far swept theta_b - theta_s + 2 pi layer about c, modulo 4 pi (each ray crossing
+/// switches the layer), and the whole walk sweeps an odd multiple of 2 pi, so the rest sweeps
+/// psi = 2 pi (1 - layer) - (theta_b - theta_s) modulo 4 pi, never entering the disc of
+/// `inner`: at least the straight line when the disc does not block it, else two tangents and
+/// the arc between. Rounded down a little: the angles are rounded.
+double return_bound(const std::vector<Around_centre>& around, const std::vector<Point_2>& positions,
+                    std::uint32_t b, std::uint32_t layer, std::uint32_t s, double inner)
+{
+  constexpr double safety = 1 - 1e-9;
+  double psi = 2 * pi * (1 - double(layer)) - (around[b].theta - around[s].theta);
+  psi = std::abs(psi - 4 * pi * std::round(psi / (4 * pi)));
+  const double unblocked = around[b].alpha + around[s].alpha;
+  if (psi <= unblocked)
+    return safety * std::sqrt(CGAL::squared_distance(positions[b], positions[s]));
+  return safety * (around[b].tangent + around[s].tangent + inner * (psi - unblocked));
 }
 
 /// The shortest closed walk of the region graph through some source crossing the ray an odd
 /// number of times, if shorter than `bound`; local vertices in walk order, from the source.
 /// Sources are the lower endpoints of the crossing edges, which every such walk visits. No edge
 /// comes closer to c than `inner`, so a walk through a vertex is at least its belt length:
-/// sources are taken by increasing belt length while it is below the best length found, and
-/// the search skips vertices whose belt length reaches it.
+/// sources are taken by increasing belt length while it is below the best length found, and a
+/// vertex is left when the walk to it and the least return (return_bound) reach it. A walk
+/// through a vertex also encloses the empty star about c (Enclosure_bound), a tighter bound
+/// around an elongated hole: sources and vertices whose bound reaches the best length found
+/// are skipped. Skipping them changes no result: they lie on no shorter walk.
 std::vector<std::uint32_t> shortest_odd_cycle(const Region_graph& graph,
                                               const std::vector<Point_2>& positions,
                                               const Point_2& centre, double inner, double bound)
@@ -358,6 +403,19 @@ std::vector<std::uint32_t> shortest_odd_cycle(const Region_graph& graph,
   std::vector<double> belt(n);
   for (std::size_t a = 0; a < n; ++a)
     belt[a] = belt_length(std::sqrt(CGAL::squared_distance(positions[a], centre)), inner);
+  std::vector<Around_centre> around(n);
+  for (std::size_t a = 0; a < n; ++a)
+    around[a] = Around_centre(positions[a], centre, inner);
+  const internal::Enclosure_bound enclosure(positions, graph.offsets, graph.targets, centre,
+                                            bound / 2);
+  std::vector<double> enclosing(n, -1); // computed when first needed
+  const auto skipped = [&](std::uint32_t a) {
+    if (belt[a] >= bound)
+      return true;
+    if (enclosing[a] < 0)
+      enclosing[a] = enclosure.through(positions[a]);
+    return enclosing[a] >= bound;
+  };
   std::vector<std::pair<double, std::uint32_t>> sources;
   for (std::uint32_t a = 0; a < n; ++a)
     for (std::size_t k = graph.offsets[a]; k < graph.offsets[a + 1]; ++k)
@@ -376,6 +434,8 @@ std::vector<std::uint32_t> shortest_odd_cycle(const Region_graph& graph,
   for (const auto& [source_belt, s] : sources) {
     if (source_belt >= bound)
       break;
+    if (skipped(s))
+      continue;
     for (std::uint32_t node : touched) {
       distance[node] = infinity;
       predecessor[node] = none;
@@ -408,10 +468,9 @@ std::vector<std::uint32_t> shortest_odd_cycle(const Region_graph& graph,
         const std::uint32_t b = graph.targets[k];
         const double nd = d + graph.lengths[k];
         // The walk still has to come back from b to s, and it passes through b.
-        if (belt[b] >= bound ||
-            nd + std::sqrt(CGAL::squared_distance(positions[b], positions[s])) >= bound)
-          continue;
         const std::uint32_t next = 2 * b + (graph.crossing[k] ? 1 - layer : layer);
+        if (nd + return_bound(around, positions, b, next % 2, s, inner) >= bound || skipped(b))
+          continue;
         if (nd < distance[next]) {
           if (distance[next] == infinity)
             touched.push_back(next);
@@ -936,15 +995,28 @@ std::vector<Topological_boundary> extract_topological_boundaries(
       return {};
   }
   const std::vector<std::uint32_t> matched = match_holes(analyses);
+  // Few classes are holes, each a long search: they run side by side, in up to ten parts of
+  // at least eight, not in tenths of k (most tenths would hold one search).
+  std::vector<std::size_t> holes;
+  for (std::size_t i = 0; i < k; ++i)
+    if (matched[i] != none)
+      holes.push_back(i);
+  const std::size_t searched_parts = std::max<std::size_t>(1, std::min(parts, holes.size() / 8));
+  for (std::size_t part = 0; part < searched_parts; ++part) {
+    const std::size_t begin = holes.size() * part / searched_parts;
+    const std::size_t end = holes.size() * (part + 1) / searched_parts;
+    internal::parallel_for(end - begin, execution, [&](std::size_t j) {
+      const std::size_t i = holes[begin + j];
+      find_minimal_cycle(points, complex, shortcut_vertices, analyses[i],
+                         analyses[i].gaps[matched[i]], reused[i] != 0, scratch.local());
+    });
+    if (progress && !progress(analysis_share +
+                              (1 - analysis_share) * double(part + 1) / double(searched_parts)))
+      return {};
+  }
   std::vector<Topological_boundary> boundaries(k);
-  if (!in_parts(analysis_share, 1 - analysis_share, [&](std::size_t i) {
-        if (matched[i] != none)
-          find_minimal_cycle(points, complex, shortcut_vertices, analyses[i],
-                             analyses[i].gaps[matched[i]], reused[i] != 0, scratch.local());
-        boundaries[i] = std::move(analyses[i].boundary);
-        analyses[i] = Cycle_analysis();
-      }))
-    return {};
+  for (std::size_t i = 0; i < k; ++i)
+    boundaries[i] = std::move(analyses[i].boundary);
   return boundaries;
 }
 
