@@ -17,6 +17,7 @@
 #include <boost/iterator/counting_iterator.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -51,6 +52,13 @@ constexpr std::size_t spacing_neighbors = 6;
 
 using internal::squared_distance;
 
+/// The same sum as internal::squared_distance on the points' coordinates.
+double squared_distance(const Point_3& a, const Point_3& b)
+{
+  const double dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
 void check_radius(const Neighborhood_options& options)
 {
   if (!(options.epsilon >= 0) || !std::isfinite(options.epsilon))
@@ -71,7 +79,7 @@ struct Nearest_neighbors::Search
   std::vector<Point_3> cgal_points;
   Point_map point_map;
   std::unique_ptr<Tree> tree;
-  // Per point id, its `kept` nearest others in (distance, id) order.
+  // Per slot, the slots of its `kept` nearest others in (distance, id) order.
   std::size_t kept = 0;
   std::vector<Point_id> nearest;
 };
@@ -131,14 +139,18 @@ Nearest_neighbors::Nearest_neighbors(const Point_coordinates& points, std::size_
     for (const auto& neighbor : search) {
       // The query itself, or a duplicate of it in its place when the search returned kept + 1
       // others: either way one distance 0 stands for the query.
-      if (order[neighbor.first] == i) {
+      if (neighbor.first == j) {
         self_seen = true;
         continue;
       }
-      by_distance.emplace_back(squared_distance(points[i], points[order[neighbor.first]]),
-                               order[neighbor.first]);
+      // From the tree's copies, which lie in Hilbert order near the query's: the same doubles
+      // as the points', without a cache miss per neighbour of a shuffled cloud.
+      by_distance.emplace_back(squared_distance(s.cgal_points[j], s.cgal_points[neighbor.first]),
+                               neighbor.first);
     }
-    std::sort(by_distance.begin(), by_distance.end());
+    std::sort(by_distance.begin(), by_distance.end(), [&order](const auto& a, const auto& b) {
+      return a.first < b.first || (a.first == b.first && order[a.second] < order[b.second]);
+    });
     if (!self_seen)
       by_distance.pop_back();
     double sum = 0;
@@ -147,7 +159,7 @@ Nearest_neighbors::Nearest_neighbors(const Point_coordinates& points, std::size_
       sum += std::sqrt(by_distance[r].first);
     spacing[i] = sum / static_cast<double>(used + 1);
     for (std::size_t r = 0; r < kept; ++r)
-      s.nearest[std::size_t(i) * kept + r] = by_distance[r].second;
+      s.nearest[j * kept + r] = by_distance[r].second;
   });
   double spacing_sum = 0;
   for (double value : spacing)
@@ -195,15 +207,20 @@ Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
   const Point_coordinates& points = nearest_neighbors.points();
   const std::size_t n = points.size();
   Neighborhood result;
-  std::vector<std::vector<Point_id>> rows(n);
+  // Everything up to the last step runs on slots (the tree's Hilbert order) instead of ids: a
+  // point's neighbours then lie near it in memory, and a shuffled cloud costs no cache miss per
+  // edge. Rows are sorted by slot; most are the k nearest, kept in one array, the others hold
+  // more and are kept on their own.
+  const std::size_t k = std::min(options.k, n - 1);
+  std::vector<Point_id> nearest_rows(n * k);
+  std::vector<std::vector<Point_id>> wider_rows(n);
+  std::vector<Point_id> order;
   { // The tree and the nearest lists are freed before the graph is assembled.
     const std::unique_ptr<Nearest_neighbors::Search> used_up = std::move(nearest_neighbors.search_);
     const Nearest_neighbors::Search& s = *used_up;
-    const std::vector<Point_id>& order = s.order;
     const std::vector<Point_3>& cgal_points = s.cgal_points;
     const Tree& tree = *s.tree;
     const Point_map point_map = s.point_map;
-    const std::size_t k = s.k;
     const std::size_t kept = s.kept;
     result.scale.average_spacing = nearest_neighbors.average_spacing();
     result.scale.k = k;
@@ -217,68 +234,97 @@ Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
     // epsilon, the k nearest hold the whole ball and no tie crosses the k-th place: the scale
     // pass's list is the row (the common case for k = 24). Otherwise a ball search over
     // max(epsilon, k-th distance) gathers every candidate. Search radii are widened a little;
-    // membership is decided on our own squared distances.
+    // membership is decided on our own squared distances (of the same doubles).
     const double epsilon2 = epsilon * epsilon;
     internal::parallel_for(n, execution, [&](std::size_t j) {
-      const Point_id i = order[j];
-      const Point_id* list = s.nearest.data() + std::size_t(i) * kept;
-      const auto d2 = [&](std::size_t r) { return squared_distance(points[i], points[list[r]]); };
-      std::vector<Point_id>& row = rows[i];
+      const Point_id* list = s.nearest.data() + j * kept;
+      const auto d2 = [&](std::size_t r) {
+        return squared_distance(cgal_points[j], cgal_points[list[r]]);
+      };
       if (kept > k && d2(k - 1) > epsilon2 && d2(k - 1) < d2(k)) {
-        row.assign(list, list + k);
-      } else {
-        const double kth = std::sqrt(d2(k - 1));
-        std::vector<Point_id> candidates;
-        tree.search(std::back_inserter(candidates),
-                    Fuzzy_sphere(cgal_points[j], std::max(epsilon, kth) * (1 + 1e-9) + 1e-300, 0,
-                                 Traits(point_map)));
-        std::vector<std::pair<double, Point_id>> by_distance;
-        for (Point_id slot : candidates)
-          if (order[slot] != i)
-            by_distance.emplace_back(squared_distance(points[i], points[order[slot]]), order[slot]);
-        std::sort(by_distance.begin(), by_distance.end());
-        for (std::size_t r = 0; r < by_distance.size(); ++r)
-          if (r < k || by_distance[r].first <= epsilon2)
-            row.push_back(by_distance[r].second);
+        Point_id* row = nearest_rows.data() + j * k;
+        std::copy(list, list + k, row);
+        std::sort(row, row + k);
+        return;
       }
+      const double kth = std::sqrt(d2(k - 1));
+      std::vector<Point_id> candidates;
+      tree.search(std::back_inserter(candidates),
+                  Fuzzy_sphere(cgal_points[j], std::max(epsilon, kth) * (1 + 1e-9) + 1e-300, 0,
+                               Traits(point_map)));
+      std::vector<std::pair<double, Point_id>> by_distance;
+      for (Point_id slot : candidates)
+        if (slot != j)
+          by_distance.emplace_back(squared_distance(cgal_points[j], cgal_points[slot]), slot);
+      std::sort(by_distance.begin(), by_distance.end(), [&s](const auto& a, const auto& b) {
+        return a.first < b.first || (a.first == b.first && s.order[a.second] < s.order[b.second]);
+      });
+      std::vector<Point_id>& row = wider_rows[j];
+      for (std::size_t r = 0; r < by_distance.size(); ++r)
+        if (r < k || by_distance[r].first <= epsilon2)
+          row.push_back(by_distance[r].second);
       std::sort(row.begin(), row.end());
     });
+    order = s.order;
   }
+  const auto row_of = [&](std::size_t j) {
+    const bool wider = !wider_rows[j].empty();
+    const Point_id* first = wider ? wider_rows[j].data() : nearest_rows.data() + j * k;
+    return std::make_pair(first, first + (wider ? wider_rows[j].size() : k));
+  };
 
-  // Symmetrise: q in row p or p in row q. Count, then fill, then sort and deduplicate each row.
-  std::vector<std::size_t> degree(n, 0);
-  for (std::size_t p = 0; p < n; ++p)
-    for (Point_id q : rows[p]) {
-      ++degree[p];
-      ++degree[q];
-    }
+  // Symmetrise: t in row j or j in row t. Row j and the one-way edges into j, counted, then
+  // placed by atomic cursors (their order does not matter: each row is sorted at the end).
+  const auto one_way = [&](Point_id from, Point_id to) {
+    const auto [first, last] = row_of(to);
+    return !std::binary_search(first, last, from);
+  };
+  std::vector<std::atomic<std::uint32_t>> incoming(n);
+  for (auto& count : incoming)
+    count.store(0, std::memory_order_relaxed);
+  internal::parallel_for(n, execution, [&](std::size_t j) {
+    const auto [first, last] = row_of(j);
+    for (const Point_id* t = first; t != last; ++t)
+      if (one_way(static_cast<Point_id>(j), *t))
+        incoming[*t].fetch_add(1, std::memory_order_relaxed);
+  });
+  std::vector<std::size_t> slot_offsets(n + 1, 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto [first, last] = row_of(j);
+    slot_offsets[j + 1] =
+        slot_offsets[j] + std::size_t(last - first) + incoming[j].load(std::memory_order_relaxed);
+  }
+  std::vector<Point_id> slot_neighbors(slot_offsets[n]);
+  internal::parallel_for(n, execution, [&](std::size_t j) {
+    const auto [first, last] = row_of(j);
+    std::copy(first, last, slot_neighbors.begin() + static_cast<std::ptrdiff_t>(slot_offsets[j]));
+    for (const Point_id* t = first; t != last; ++t)
+      if (one_way(static_cast<Point_id>(j), *t))
+        slot_neighbors[slot_offsets[*t + 1] -
+                       incoming[*t].fetch_sub(1, std::memory_order_relaxed)] =
+            static_cast<Point_id>(j);
+  });
+  nearest_rows = {};
+  wider_rows = {};
+  std::vector<std::atomic<std::uint32_t>>().swap(incoming);
+
+  // From slots to ids: each row moves to its point's place, its slots turned into ids.
+  std::vector<Point_id> slot_of(n);
+  for (std::size_t j = 0; j < n; ++j)
+    slot_of[order[j]] = static_cast<Point_id>(j);
   std::vector<std::size_t> offsets(n + 1, 0);
-  for (std::size_t p = 0; p < n; ++p)
-    offsets[p + 1] = offsets[p] + degree[p];
+  for (std::size_t i = 0; i < n; ++i)
+    offsets[i + 1] = offsets[i] + slot_offsets[slot_of[i] + 1] - slot_offsets[slot_of[i]];
   std::vector<Point_id> neighbors(offsets[n]);
-  std::vector<std::size_t> cursor(offsets.begin(), offsets.end() - 1);
-  for (std::size_t p = 0; p < n; ++p)
-    for (Point_id q : rows[p]) {
-      neighbors[cursor[p]++] = q;
-      neighbors[cursor[q]++] = static_cast<Point_id>(p);
-    }
-  rows = {};
-  std::vector<std::size_t> unique_size(n);
-  internal::parallel_for(n, execution, [&](std::size_t p) {
-    auto first = neighbors.begin() + static_cast<std::ptrdiff_t>(offsets[p]);
-    auto last = neighbors.begin() + static_cast<std::ptrdiff_t>(offsets[p + 1]);
-    std::sort(first, last);
-    unique_size[p] = static_cast<std::size_t>(std::unique(first, last) - first);
+  internal::parallel_for(n, execution, [&](std::size_t i) {
+    const std::size_t j = slot_of[i];
+    const auto row = neighbors.begin() + static_cast<std::ptrdiff_t>(offsets[i]);
+    std::transform(slot_neighbors.begin() + static_cast<std::ptrdiff_t>(slot_offsets[j]),
+                   slot_neighbors.begin() + static_cast<std::ptrdiff_t>(slot_offsets[j + 1]), row,
+                   [&order](Point_id t) { return order[t]; });
+    std::sort(row, neighbors.begin() + static_cast<std::ptrdiff_t>(offsets[i + 1]));
   });
-  std::vector<std::size_t> compact_offsets(n + 1, 0);
-  for (std::size_t p = 0; p < n; ++p)
-    compact_offsets[p + 1] = compact_offsets[p] + unique_size[p];
-  std::vector<Point_id> compact(compact_offsets[n]);
-  internal::parallel_for(n, execution, [&](std::size_t p) {
-    std::copy_n(neighbors.begin() + static_cast<std::ptrdiff_t>(offsets[p]), unique_size[p],
-                compact.begin() + static_cast<std::ptrdiff_t>(compact_offsets[p]));
-  });
-  result.graph = Neighborhood_graph(std::move(compact_offsets), std::move(compact));
+  result.graph = Neighborhood_graph(std::move(offsets), std::move(neighbors));
   return result;
 }
 
