@@ -37,6 +37,11 @@ Polygon_segments segments_of(const std::vector<Point_2>& polygon)
   return s;
 }
 
+std::vector<char> all(const Polygon_segments& s)
+{
+  return std::vector<char>(s.positions.size(), 1);
+}
+
 double perimeter(const std::vector<Point_2>& polygon)
 {
   double length = 0;
@@ -67,7 +72,7 @@ TEST_CASE("Enclosure_bound: no walk about the centre is shorter than the bound",
     }
     const Polygon_segments s = segments_of(polygon);
     const double length = perimeter(polygon);
-    const Enclosure_bound bound(s.positions, s.offsets, s.targets, c, length / 2);
+    const Enclosure_bound bound(s.positions, s.offsets, s.targets, all(s), c, length / 2);
     for (const Point_2& x : polygon)
       CHECK(bound.through(x) <= length);
     // The face is the polygon's inside: the bound is near the walk's length when the polygon
@@ -79,7 +84,7 @@ TEST_CASE("Enclosure_bound: no walk about the centre is shorter than the bound",
                              c.y() + std::sin(2 * pi * double(i) / 64));
       const Polygon_segments r = segments_of(regular);
       const double walk = perimeter(regular);
-      const Enclosure_bound tight(r.positions, r.offsets, r.targets, c, walk / 2);
+      const Enclosure_bound tight(r.positions, r.offsets, r.targets, all(r), c, walk / 2);
       CHECK(tight.through(regular[0]) <= walk);
       CHECK(tight.through(regular[0]) >= 0.9 * walk);
     }
@@ -91,7 +96,33 @@ TEST_CASE("Enclosure_bound: a segment through the centre leaves only the point i
   const std::vector<Point_2> positions = {Point_2(-1, 0), Point_2(1, 0), Point_2(0, 3)};
   const std::vector<std::size_t> offsets = {0, 1, 2, 2};
   const std::vector<std::uint32_t> targets = {1, 0};
-  const Enclosure_bound bound(positions, offsets, targets, Point_2(0, 0), 10);
+  const Enclosure_bound bound(positions, offsets, targets, std::vector<char>(3, 1), Point_2(0, 0),
+                              10);
   CHECK(bound.through(Point_2(0, 3)) == Approx(6));
   CHECK(bound.through(Point_2(0, 3)) <= 6);
+}
+
+TEST_CASE("Enclosure_bound: segments with an unusable end do not shrink the star", "[cycles]")
+{
+  // A regular 64-gon about the origin, and a chord near the origin that cuts off the star's
+  // right half, with an end that no walk shorter than the bound may use.
+  std::vector<Point_2> polygon;
+  for (std::size_t i = 0; i < 64; ++i)
+    polygon.emplace_back(std::cos(2 * pi * double(i) / 64), std::sin(2 * pi * double(i) / 64));
+  Polygon_segments s = segments_of(polygon);
+  s.positions.emplace_back(0.1, -0.9);
+  s.positions.emplace_back(0.1, 0.9);
+  s.targets.push_back(65);
+  s.offsets.push_back(s.targets.size());
+  s.targets.push_back(64);
+  s.offsets.push_back(s.targets.size());
+  const double walk = perimeter(polygon);
+  std::vector<char> usable(66, 1);
+  const Enclosure_bound with_segment(s.positions, s.offsets, s.targets, usable, Point_2(0, 0),
+                                     walk / 2);
+  usable[64] = 0;
+  const Enclosure_bound without(s.positions, s.offsets, s.targets, usable, Point_2(0, 0), walk / 2);
+  CHECK(with_segment.through(polygon[32]) < 0.9 * walk);
+  CHECK(without.through(polygon[32]) >= 0.9 * walk);
+  CHECK(without.through(polygon[32]) <= walk);
 }

@@ -23,16 +23,17 @@ double cross(const Point_2& o, const Point_2& a, const Point_2& b)
 
 double length(const Point_2& a, const Point_2& b)
 {
-  return std::hypot(a.x() - b.x(), a.y() - b.y());
+  return std::sqrt(CGAL::squared_distance(a, b));
 }
 
-double distance_to_segment(const Point_2& c, const Point_2& a, const Point_2& b)
+double squared_distance_to_segment(const Point_2& c, const Point_2& a, const Point_2& b)
 {
   const double vx = b.x() - a.x(), vy = b.y() - a.y();
   const double squared = vx * vx + vy * vy;
   double t = squared > 0 ? ((c.x() - a.x()) * vx + (c.y() - a.y()) * vy) / squared : 0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(a.x() + t * vx - c.x(), a.y() + t * vy - c.y());
+  const double dx = a.x() + t * vx - c.x(), dy = a.y() + t * vy - c.y();
+  return dx * dx + dy * dy;
 }
 
 /// Andrew's monotone chain: the convex hull counter-clockwise, collinear points dropped.
@@ -64,35 +65,46 @@ std::vector<Point_2> convex_hull(std::vector<Point_2> points)
 
 Enclosure_bound::Enclosure_bound(const std::vector<Point_2>& positions,
                                  const std::vector<std::size_t>& offsets,
-                                 const std::vector<std::uint32_t>& targets, const Point_2& centre,
-                                 double cap)
+                                 const std::vector<std::uint32_t>& targets,
+                                 const std::vector<char>& usable, const Point_2& centre, double cap)
 {
   const std::size_t n = positions.size();
-  double farthest = 0;
-  std::vector<double> angle(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    const double dx = positions[a].x() - centre.x(), dy = positions[a].y() - centre.y();
-    angle[a] = std::atan2(dy, dx);
-    farthest = std::max(farthest, std::hypot(dx, dy));
-  }
-  // A sector no segment reaches into holds K up to the farthest vertex at least.
-  std::vector<double> reach(sectors, std::min(cap, farthest));
+  double farthest = 0; // squared
+  for (const Point_2& x : positions)
+    farthest = std::max(farthest, CGAL::squared_distance(x, centre));
+  // A sector no segment reaches into holds K up to the farthest vertex at least. Squared
+  // distances throughout; segments beyond the cap change nothing, and need no angle.
+  const double limit = std::min(cap * cap, farthest);
+  std::vector<double> reach(sectors, limit);
   const double width = 2 * pi / double(sectors);
+  std::vector<double> angle(n, 0);
+  std::vector<char> has_angle(n, 0);
+  const auto angle_of = [&](std::uint32_t a) {
+    if (!has_angle[a]) {
+      angle[a] = std::atan2(positions[a].y() - centre.y(), positions[a].x() - centre.x());
+      has_angle[a] = 1;
+    }
+    return angle[a];
+  };
   bool through_centre = false;
-  for (std::size_t a = 0; a < n && !through_centre; ++a)
-    for (std::size_t k = offsets[a]; k < offsets[a + 1]; ++k) {
+  for (std::uint32_t a = 0; a < n && !through_centre; ++a)
+    for (std::size_t k = offsets[a]; usable[a] && k < offsets[a + 1]; ++k) {
       const std::uint32_t b = targets[k];
-      const double d = distance_to_segment(centre, positions[a], positions[b]);
+      if (!usable[b])
+        continue;
+      const double d = squared_distance_to_segment(centre, positions[a], positions[b]);
       if (!(d > 0)) {
         through_centre = true;
         break;
       }
-      double delta = angle[b] - angle[a];
+      if (d >= limit)
+        continue;
+      double delta = angle_of(b) - angle_of(a);
       if (delta > pi)
         delta -= 2 * pi;
       else if (delta <= -pi)
         delta += 2 * pi;
-      const double start = (delta >= 0 ? angle[a] : angle[b]) + pi - angle_slack;
+      const double start = (delta >= 0 ? angle_of(a) : angle_of(b)) + pi - angle_slack;
       const double end = start + std::abs(delta) + 2 * angle_slack;
       const auto first = static_cast<long>(std::floor(start / width));
       const auto last = std::abs(delta) + 2 * angle_slack >= pi
@@ -112,7 +124,7 @@ Enclosure_bound::Enclosure_bound(const std::vector<Point_2>& positions,
   std::vector<Point_2> corners;
   corners.reserve(sectors);
   for (std::size_t j = 0; j < sectors; ++j) {
-    const double r = std::min(reach[(j + sectors - 1) % sectors], reach[j]);
+    const double r = std::sqrt(std::min(reach[(j + sectors - 1) % sectors], reach[j]));
     const double theta = -pi + double(j) * width;
     corners.emplace_back(centre.x() + r * std::cos(theta), centre.y() + r * std::sin(theta));
   }

@@ -22,10 +22,14 @@ class Enclosure_bound
 {
 public:
   /// The segments are {positions[a], positions[targets[k]]} for k in [offsets[a],
-  /// offsets[a + 1]). No sector reaches beyond `cap` (a walk shorter than 2 cap cannot enclose
-  /// a point that far from c). If a segment passes through c, K is c alone.
+  /// offsets[a + 1]) with both ends `usable`: the walks bounded are those along usable
+  /// segments (a walk shorter than the bound sought uses no vertex known to lie on longer
+  /// walks only, and the fewer the segments, the larger K). No sector reaches beyond `cap` (a
+  /// walk shorter than 2 cap cannot enclose a point that far from c). If a segment passes
+  /// through c, K is c alone.
   Enclosure_bound(const std::vector<Point_2>& positions, const std::vector<std::size_t>& offsets,
-                  const std::vector<std::uint32_t>& targets, const Point_2& centre, double cap);
+                  const std::vector<std::uint32_t>& targets, const std::vector<char>& usable,
+                  const Point_2& centre, double cap);
 
   /// A lower bound on the length of a closed walk along the segments that winds around c and
   /// passes through x: perimeter(conv(K + x)), rounded down.

@@ -10,24 +10,34 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #endif
 
 namespace holes3d::internal {
 
+/// `uneven`: few bodies of very different lengths (patches, searches) get one index per task,
+/// so that a run of long bodies is not left to one thread.
+enum class Body_lengths { even, uneven };
+
 template <class Body>
-void parallel_for(std::size_t n, Execution execution, const Body& body)
+void parallel_for(std::size_t n, Execution execution, const Body& body,
+                  Body_lengths lengths = Body_lengths::even)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if (execution == Execution::parallel) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t i = range.begin(); i != range.end(); ++i)
-                          body(i);
-                      });
+    const auto run = [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i)
+        body(i);
+    };
+    if (lengths == Body_lengths::uneven)
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), run, tbb::simple_partitioner());
+    else
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), run);
     return;
   }
 #else
   (void)execution;
+  (void)lengths;
 #endif
   for (std::size_t i = 0; i < n; ++i)
     body(i);

@@ -45,6 +45,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -359,11 +360,12 @@ struct Around_centre
       theta = std::max(theta, std::numeric_limits<double>::min());
     else if (theta <= 0)
       theta += 2 * pi;
-    const double rho = std::max(std::hypot(dx, dy), inner);
+    const double rho = std::max(std::sqrt(dx * dx + dy * dy), inner);
     tangent = std::sqrt(rho * rho - inner * inner);
     alpha = rho > 0 ? std::acos(std::min(1.0, inner / rho)) : pi / 2;
   }
-  double theta = 0;
+  bool known() const { return theta > 0; }
+  double theta = -1; // none yet
   double tangent = 0;
   double alpha = 0;
 };
@@ -374,16 +376,16 @@ struct Around_centre
 /// psi = 2 pi (1 - layer) - (theta_b - theta_s) modulo 4 pi, never entering the disc of
 /// `inner`: at least the straight line when the disc does not block it, else two tangents and
 /// the arc between. Rounded down a little: the angles are rounded.
-double return_bound(const std::vector<Around_centre>& around, const std::vector<Point_2>& positions,
-                    std::uint32_t b, std::uint32_t layer, std::uint32_t s, double inner)
+double return_bound(const Around_centre& b, const Around_centre& s, const Point_2& b_position,
+                    const Point_2& s_position, std::uint32_t layer, double inner)
 {
   constexpr double safety = 1 - 1e-9;
-  double psi = 2 * pi * (1 - double(layer)) - (around[b].theta - around[s].theta);
+  double psi = 2 * pi * (1 - double(layer)) - (b.theta - s.theta);
   psi = std::abs(psi - 4 * pi * std::round(psi / (4 * pi)));
-  const double unblocked = around[b].alpha + around[s].alpha;
+  const double unblocked = b.alpha + s.alpha;
   if (psi <= unblocked)
-    return safety * std::sqrt(CGAL::squared_distance(positions[b], positions[s]));
-  return safety * (around[b].tangent + around[s].tangent + inner * (psi - unblocked));
+    return safety * std::sqrt(CGAL::squared_distance(b_position, s_position));
+  return safety * (b.tangent + s.tangent + inner * (psi - unblocked));
 }
 
 /// The shortest closed walk of the region graph through some source crossing the ray an odd
@@ -403,17 +405,31 @@ std::vector<std::uint32_t> shortest_odd_cycle(const Region_graph& graph,
   std::vector<double> belt(n);
   for (std::size_t a = 0; a < n; ++a)
     belt[a] = belt_length(std::sqrt(CGAL::squared_distance(positions[a], centre)), inner);
+  // Both bounds are computed when first needed: around a small hole one search often ends it.
   std::vector<Around_centre> around(n);
-  for (std::size_t a = 0; a < n; ++a)
-    around[a] = Around_centre(positions[a], centre, inner);
-  const internal::Enclosure_bound enclosure(positions, graph.offsets, graph.targets, centre,
-                                            bound / 2);
-  std::vector<double> enclosing(n, -1); // computed when first needed
+  const auto seen_from_centre = [&](std::uint32_t a) -> const Around_centre& {
+    if (!around[a].known())
+      around[a] = Around_centre(positions[a], centre, inner);
+    return around[a];
+  };
+  // The hull once a cycle is found: its length then caps the star and leaves few vertices
+  // usable (the first search's bound, B_initial's length, leaves most of the region).
+  std::optional<internal::Enclosure_bound> enclosure;
+  std::vector<double> enclosing(n, -1);
+  std::vector<std::uint32_t> best;
   const auto skipped = [&](std::uint32_t a) {
     if (belt[a] >= bound)
       return true;
+    if (best.empty())
+      return false;
+    if (!enclosure) {
+      std::vector<char> usable(n);
+      for (std::size_t v = 0; v < n; ++v)
+        usable[v] = belt[v] < bound;
+      enclosure.emplace(positions, graph.offsets, graph.targets, usable, centre, bound / 2);
+    }
     if (enclosing[a] < 0)
-      enclosing[a] = enclosure.through(positions[a]);
+      enclosing[a] = enclosure->through(positions[a]);
     return enclosing[a] >= bound;
   };
   std::vector<std::pair<double, std::uint32_t>> sources;
@@ -430,7 +446,6 @@ std::vector<std::uint32_t> shortest_odd_cycle(const Region_graph& graph,
   std::vector<std::uint32_t> touched;
   using Entry = std::pair<double, std::uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
-  std::vector<std::uint32_t> best;
   for (const auto& [source_belt, s] : sources) {
     if (source_belt >= bound)
       break;
@@ -469,7 +484,10 @@ std::vector<std::uint32_t> shortest_odd_cycle(const Region_graph& graph,
         const double nd = d + graph.lengths[k];
         // The walk still has to come back from b to s, and it passes through b.
         const std::uint32_t next = 2 * b + (graph.crossing[k] ? 1 - layer : layer);
-        if (nd + return_bound(around, positions, b, next % 2, s, inner) >= bound || skipped(b))
+        if (nd + return_bound(seen_from_centre(b), seen_from_centre(s), positions[b], positions[s],
+                              next % 2, inner) >=
+                bound ||
+            skipped(b))
           continue;
         if (nd < distance[next]) {
           if (distance[next] == infinity)
@@ -899,15 +917,16 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
           pending[s] = 1;
       }
     }
-    internal::parallel_for(analysed.size() + reusing.size(), execution, [&](std::size_t j) {
-      if (j < analysed.size()) {
-        find_cycle_gaps(points, complex, analyses[analysed[j]], scratch.local());
-        drop_sampling_gaps(analyses[analysed[j]], min_hole_radius);
-      } else {
-        const std::uint32_t i = reusing[j - analysed.size()];
-        record.reuse(points, analyses[i], screens[i].sites);
-        reused[i] = 1;
-      }
+    internal::parallel_for(
+        analysed.size(), execution,
+        [&](std::size_t j) {
+          find_cycle_gaps(points, complex, analyses[analysed[j]], scratch.local());
+          drop_sampling_gaps(analyses[analysed[j]], min_hole_radius);
+        },
+        internal::Body_lengths::uneven);
+    internal::parallel_for(reusing.size(), execution, [&](std::size_t j) {
+      record.reuse(points, analyses[reusing[j]], screens[reusing[j]].sites);
+      reused[reusing[j]] = 1;
     });
     for (std::uint32_t i : analysed) {
       record.record(sites, analyses[i], screens[i].sites);
@@ -971,7 +990,9 @@ std::vector<Topological_boundary> extract_topological_boundaries(
   const auto in_parts = [&](double done, double share, const auto& body) {
     for (std::size_t part = 0; part < parts; ++part) {
       const std::size_t begin = k * part / parts, end = k * (part + 1) / parts;
-      internal::parallel_for(end - begin, execution, [&](std::size_t i) { body(begin + i); });
+      internal::parallel_for(
+          end - begin, execution, [&](std::size_t i) { body(begin + i); },
+          internal::Body_lengths::uneven);
       if (progress && !progress(done + share * double(part + 1) / double(parts)))
         return false;
     }
@@ -1005,11 +1026,14 @@ std::vector<Topological_boundary> extract_topological_boundaries(
   for (std::size_t part = 0; part < searched_parts; ++part) {
     const std::size_t begin = holes.size() * part / searched_parts;
     const std::size_t end = holes.size() * (part + 1) / searched_parts;
-    internal::parallel_for(end - begin, execution, [&](std::size_t j) {
-      const std::size_t i = holes[begin + j];
-      find_minimal_cycle(points, complex, shortcut_vertices, analyses[i],
-                         analyses[i].gaps[matched[i]], reused[i] != 0, scratch.local());
-    });
+    internal::parallel_for(
+        end - begin, execution,
+        [&](std::size_t j) {
+          const std::size_t i = holes[begin + j];
+          find_minimal_cycle(points, complex, shortcut_vertices, analyses[i],
+                             analyses[i].gaps[matched[i]], reused[i] != 0, scratch.local());
+        },
+        internal::Body_lengths::uneven);
     if (progress && !progress(analysis_share +
                               (1 - analysis_share) * double(part + 1) / double(searched_parts)))
       return {};
