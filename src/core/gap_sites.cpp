@@ -131,7 +131,7 @@ bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_comple
                               const Gap_site& site, Point_marks& marks)
 {
   const double epsilon = complex.epsilon();
-  const double reach = 4 * epsilon, whole = 0.6 * reach;
+  const double reach = 3 * epsilon, whole = 2.4 * epsilon;
   if (!usable(normals[site.point]))
     return false;
   const Tangent_frame plane = make_tangent_frame(normals[site.point]);

@@ -60,7 +60,7 @@ private:
 double rim_floor(const Gap& gap, const std::vector<double>& min_hole_radius);
 
 /// Whether no class can keep a gap at `site`: in the site's tangent plane, among the points
-/// within 4 epsilon of its centre, every gap its point borders ends within 2.4 epsilon and is
+/// within 3 epsilon of its centre, every gap its point borders ends within 2.4 epsilon and is
 /// narrower than `margin` x the mean min_hole_radius over its rim. A plane tilted from the
 /// tangent one shows such a gap narrower still.
 bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_complex_2& complex,
