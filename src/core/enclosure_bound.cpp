@@ -1,8 +1,11 @@
 #include "enclosure_bound.h"
 
+#include <CGAL/convex_hull_2.h>
+
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <iterator>
+#include <limits>
 
 namespace holes3d::internal {
 
@@ -16,49 +19,9 @@ constexpr double angle_slack = 1e-9;
 // The bound is rounded down by this factor: hull points and lengths are rounded constructions.
 constexpr double safety = 1 - 1e-9;
 
-double cross(const Point_2& o, const Point_2& a, const Point_2& b)
-{
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
 double length(const Point_2& a, const Point_2& b)
 {
   return std::sqrt(CGAL::squared_distance(a, b));
-}
-
-double squared_distance_to_segment(const Point_2& c, const Point_2& a, const Point_2& b)
-{
-  const double vx = b.x() - a.x(), vy = b.y() - a.y();
-  const double squared = vx * vx + vy * vy;
-  double t = squared > 0 ? ((c.x() - a.x()) * vx + (c.y() - a.y()) * vy) / squared : 0;
-  t = std::clamp(t, 0.0, 1.0);
-  const double dx = a.x() + t * vx - c.x(), dy = a.y() + t * vy - c.y();
-  return dx * dx + dy * dy;
-}
-
-/// Andrew's monotone chain: the convex hull counter-clockwise, collinear points dropped.
-std::vector<Point_2> convex_hull(std::vector<Point_2> points)
-{
-  std::sort(points.begin(), points.end(), [](const Point_2& a, const Point_2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() < 3)
-    return points;
-  std::vector<Point_2> hull(2 * points.size());
-  std::size_t h = 0;
-  for (const Point_2& p : points) {
-    while (h >= 2 && cross(hull[h - 2], hull[h - 1], p) <= 0)
-      --h;
-    hull[h++] = p;
-  }
-  for (std::size_t i = points.size() - 1, lower = h + 1; i-- > 0;) {
-    while (h >= lower && cross(hull[h - 2], hull[h - 1], points[i]) <= 0)
-      --h;
-    hull[h++] = points[i];
-  }
-  hull.resize(h - 1);
-  return hull;
 }
 
 } // namespace
@@ -77,13 +40,10 @@ Enclosure_bound::Enclosure_bound(const std::vector<Point_2>& positions,
   const double limit = std::min(cap * cap, farthest);
   std::vector<double> reach(sectors, limit);
   const double width = 2 * pi / double(sectors);
-  std::vector<double> angle(n, 0);
-  std::vector<char> has_angle(n, 0);
+  std::vector<double> angle(n, std::numeric_limits<double>::quiet_NaN()); // when first needed
   const auto angle_of = [&](std::uint32_t a) {
-    if (!has_angle[a]) {
+    if (std::isnan(angle[a]))
       angle[a] = std::atan2(positions[a].y() - centre.y(), positions[a].x() - centre.x());
-      has_angle[a] = 1;
-    }
     return angle[a];
   };
   bool through_centre = false;
@@ -92,7 +52,8 @@ Enclosure_bound::Enclosure_bound(const std::vector<Point_2>& positions,
       const std::uint32_t b = targets[k];
       if (!usable[b])
         continue;
-      const double d = squared_distance_to_segment(centre, positions[a], positions[b]);
+      const double d =
+          CGAL::squared_distance(centre, Kernel::Segment_2(positions[a], positions[b]));
       if (!(d > 0)) {
         through_centre = true;
         break;
@@ -128,7 +89,7 @@ Enclosure_bound::Enclosure_bound(const std::vector<Point_2>& positions,
     const double theta = -pi + double(j) * width;
     corners.emplace_back(centre.x() + r * std::cos(theta), centre.y() + r * std::sin(theta));
   }
-  hull_ = convex_hull(std::move(corners));
+  CGAL::convex_hull_2(corners.begin(), corners.end(), std::back_inserter(hull_));
   prefix_.assign(hull_.size() + 1, 0.0);
   for (std::size_t i = 0; i < hull_.size(); ++i)
     prefix_[i + 1] = prefix_[i] + length(hull_[i], hull_[(i + 1) % hull_.size()]);
@@ -147,20 +108,20 @@ double Enclosure_bound::through(const Point_2& x) const
     }
     return h == 1 ? safety * sum * 2 : safety * sum;
   }
-  // The hull edges x sees from outside form one run; x replaces it by two tangents.
-  std::size_t runs = 0, first = 0, count = 0;
-  bool previous = cross(hull_[h - 1], hull_[0], x) < 0;
-  for (std::size_t i = 0; i < h; ++i) {
-    const bool visible = cross(hull_[i], hull_[(i + 1) % h], x) < 0;
-    if (visible && !previous) {
-      ++runs;
-      first = i;
+  // The hull is strictly convex and the test exact: the edges x sees from outside form one
+  // run, which x replaces by two tangents.
+  std::size_t first = 0, count = 0;
+  const auto sees = [&](std::size_t i) {
+    return CGAL::orientation(hull_[i], hull_[(i + 1) % h], x) == CGAL::RIGHT_TURN;
+  };
+  for (std::size_t i = 0; i < h; ++i)
+    if (sees(i)) {
+      ++count;
+      if (!sees((i + h - 1) % h))
+        first = i;
     }
-    count += visible;
-    previous = visible;
-  }
   const double perimeter = prefix_[h];
-  if (count == 0 || runs != 1) // inside, or a rounding artefact: conv(K) alone still bounds
+  if (count == 0) // inside
     return safety * perimeter;
   const std::size_t last = first + count; // the run's end vertex, modulo h
   const double run =

@@ -3,7 +3,6 @@
 #include <holes3d/core/nearest_neighbors.h>
 
 #include "parallel_for.h"
-#include <holes3d/internal/vector_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Fuzzy_sphere.h>
@@ -49,15 +48,6 @@ using Fuzzy_sphere = CGAL::Fuzzy_sphere<Traits>;
 // The number of nearest points (the query itself included) that CGAL's compute_average_spacing
 // averages over for its default of 6 neighbours.
 constexpr std::size_t spacing_neighbors = 6;
-
-using internal::squared_distance;
-
-/// The same sum as internal::squared_distance on the points' coordinates.
-double squared_distance(const Point_3& a, const Point_3& b)
-{
-  const double dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
-  return dx * dx + dy * dy + dz * dz;
-}
 
 void check_radius(const Neighborhood_options& options)
 {
@@ -144,9 +134,10 @@ Nearest_neighbors::Nearest_neighbors(const Point_coordinates& points, std::size_
         continue;
       }
       // From the tree's copies, which lie in Hilbert order near the query's: the same doubles
-      // as the points', without a cache miss per neighbour of a shuffled cloud.
-      by_distance.emplace_back(squared_distance(s.cgal_points[j], s.cgal_points[neighbor.first]),
-                               neighbor.first);
+      // as the points' and the same sum as internal::squared_distance, without a cache miss
+      // per neighbour of a shuffled cloud.
+      by_distance.emplace_back(
+          CGAL::squared_distance(s.cgal_points[j], s.cgal_points[neighbor.first]), neighbor.first);
     }
     std::sort(by_distance.begin(), by_distance.end(), [&order](const auto& a, const auto& b) {
       return a.first < b.first || (a.first == b.first && order[a.second] < order[b.second]);
@@ -239,7 +230,7 @@ Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
     internal::parallel_for(n, execution, [&](std::size_t j) {
       const Point_id* list = s.nearest.data() + j * kept;
       const auto d2 = [&](std::size_t r) {
-        return squared_distance(cgal_points[j], cgal_points[list[r]]);
+        return CGAL::squared_distance(cgal_points[j], cgal_points[list[r]]);
       };
       if (kept > k && d2(k - 1) > epsilon2 && d2(k - 1) < d2(k)) {
         Point_id* row = nearest_rows.data() + j * k;
@@ -255,7 +246,7 @@ Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
       std::vector<std::pair<double, Point_id>> by_distance;
       for (Point_id slot : candidates)
         if (slot != j)
-          by_distance.emplace_back(squared_distance(cgal_points[j], cgal_points[slot]), slot);
+          by_distance.emplace_back(CGAL::squared_distance(cgal_points[j], cgal_points[slot]), slot);
       std::sort(by_distance.begin(), by_distance.end(), [&s](const auto& a, const auto& b) {
         return a.first < b.first || (a.first == b.first && s.order[a.second] < s.order[b.second]);
       });
@@ -265,7 +256,7 @@ Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
           row.push_back(by_distance[r].second);
       std::sort(row.begin(), row.end());
     });
-    order = s.order;
+    order = std::move(used_up->order);
   }
   const auto row_of = [&](std::size_t j) {
     const bool wider = !wider_rows[j].empty();
