@@ -3,6 +3,7 @@
 #include <holes3d/core/loop_metrics.h>
 #include <holes3d/core/neighborhood_graph.h>
 
+#include "../src/core/loop_judgement.h"
 #include "support/clouds.h"
 
 #include <catch2/catch.hpp>
@@ -10,7 +11,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 using namespace holes3d;
@@ -254,4 +257,90 @@ TEST_CASE("measure_loop: a long thin loop has a bounded occupancy grid", "[loops
     CHECK(metrics.interior_occupancy >= 0);
     CHECK(metrics.interior_occupancy <= 1);
   }
+}
+
+namespace {
+
+bool same_metrics(const Loop_metrics& a, const Loop_metrics& b)
+{
+  return a.vertex_count == b.vertex_count && a.mean_probability == b.mean_probability &&
+         a.interior_points == b.interior_points && a.interior_occupancy == b.interior_occupancy &&
+         a.data_side == b.data_side && a.data_side_spread == b.data_side_spread &&
+         a.empty_radius == b.empty_radius && a.centre == b.centre && a.length == b.length &&
+         a.area == b.area && a.plane_rms == b.plane_rms && a.longest_step == b.longest_step &&
+         a.closed == b.closed;
+}
+
+} // namespace
+
+TEST_CASE("Loop_judge: a batch measures each loop as measuring it alone does", "[loops]")
+{
+  // A ring of 32 points round a hole in a jittered grid; the grid's points keep their (i, j).
+  const double h = 1, rho = 5;
+  const std::size_t m = 32;
+  test::Random random(5);
+  Point_coordinates grid;
+  std::map<std::pair<int, int>, Point_id> id_at;
+  for (int i = -12; i <= 12; ++i)
+    for (int j = -12; j <= 12; ++j)
+      if (std::hypot(i * h, j * h) > rho + 0.6 * h) {
+        id_at[{i, j}] = static_cast<Point_id>(m + grid.size());
+        grid.push_back(
+            {i * h + 0.2 * h * random.uniform(-1, 1), j * h + 0.2 * h * random.uniform(-1, 1), 0});
+      }
+  const Point_coordinates points = ring_then(m, rho, grid);
+  const Neighborhood neighborhood = build_neighborhood(points, {});
+  std::vector<Boundary_criteria> criteria(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    criteria[p].probability = p < m ? 0.8 : 0.1;
+    criteria[p].mean_distance = h;
+  }
+  const Normal_vectors normals(points.size(), {0, 0, 1});
+  const Detection_options options;
+
+  const std::vector<Point_id> ring = first_ids(m);
+  std::vector<Point_id> square; // round the filled square [6, 10]^2
+  for (int t = 0; t < 16; ++t) {
+    const int side = t / 4, step = t % 4;
+    const int i = side == 0 ? 6 + step : side == 1 ? 10 : side == 2 ? 10 - step : 6;
+    const int j = side == 0 ? 6 : side == 1 ? 6 + step : side == 2 ? 10 : 10 - step;
+    square.push_back(id_at.at({i, j}));
+  }
+  std::vector<Point_id> rotated = ring;
+  std::rotate(rotated.begin(), rotated.begin() + 7, rotated.end());
+  const std::vector<std::vector<Point_id>> loops = {
+      ring, {ring.rbegin(), ring.rend()}, square, rotated, ring, {0, 1, 2}, {0, 1}};
+
+  const auto alone = [&](const std::vector<Point_id>& loop, Patch_rule rule) {
+    internal::Loop_judge fresh(points, neighborhood.graph, criteria, normals, h, 2.5 * h, 0.5,
+                               options, Execution::sequential);
+    return fresh.measure(loop, rule);
+  };
+  for (Execution execution : {Execution::sequential, Execution::parallel})
+    for (Patch_rule rule : {Patch_rule::facing, Patch_rule::projection}) {
+      CAPTURE(int(execution), int(rule));
+      internal::Loop_judge judge(points, neighborhood.graph, criteria, normals, h, 2.5 * h, 0.5,
+                                 options, execution);
+      if (rule == Patch_rule::projection) {
+        // A bad id fails the whole batch and leaves nothing half measured behind.
+        std::vector<std::vector<Point_id>> bad = loops;
+        bad.push_back({0, 1, static_cast<Point_id>(points.size() + 5)});
+        CHECK_THROWS_AS(judge.measure(bad, rule), std::invalid_argument);
+      }
+      const std::vector<Loop_boundary> batch = judge.measure(loops, rule);
+      REQUIRE(batch.size() == loops.size());
+      for (std::size_t i = 0; i < loops.size(); ++i) {
+        CAPTURE(i);
+        const Loop_boundary expected = alone(loops[i], rule);
+        CHECK(batch[i].vertices == expected.vertices);
+        CHECK(same_metrics(batch[i].metrics, expected.metrics));
+        const Loop_boundary again = judge.measure(loops[i], rule);
+        CHECK(again.vertices == expected.vertices);
+        CHECK(same_metrics(again.metrics, expected.metrics));
+      }
+      // A hole and a filled square: the batch's metrics are not all alike.
+      CHECK(batch[0].metrics.empty_radius > 3 * h);
+      CHECK(batch[2].metrics.interior_points > 0);
+      CHECK(batch[1].vertices.size() == m);
+    }
 }

@@ -88,6 +88,14 @@ void attach_cycles(std::vector<Detected_loop>& loops,
                    const Boundary_components& components,
                    std::vector<std::vector<Point_id>>& notches)
 {
+  // Measured together, in parallel (the judge keeps the results): a cycle on an outer border,
+  // or on a loop that has its 1-cycles already, is measured for nothing.
+  std::vector<std::vector<Point_id>> boundaries;
+  for (const Topological_boundary& cycle : cycles) {
+    boundaries.push_back(cycle.minimal);
+    boundaries.push_back(cycle.constricted);
+  }
+  judge.measure(boundaries);
   std::vector<std::int32_t> loop_at(points.size(), no_loop);
   for (std::size_t h = 0; h < loops.size(); ++h)
     for (Point_id p : loops[h].search->vertices)

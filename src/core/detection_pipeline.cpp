@@ -130,7 +130,8 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
   }
 
   internal::Loop_judge judge(points, neighborhood.graph, per_point.criteria, per_point.normals,
-                             spacing, epsilon, diagnostics.sampling_irregularity, options);
+                             spacing, epsilon, diagnostics.sampling_irregularity, options,
+                             execution);
   std::size_t broken_chains = 0;
   if (options.method == Detection_method::topological) {
     if (!clock.start("metrics", 0.85))
@@ -158,8 +159,8 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
   if (!detection.loops.empty() && !clock.start("classification", 0.97))
     return cancelled(detection, clock);
   judge.judge_sole_borders(detection.loops);
-  internal::classify_loops(detection.loops, points, neighborhood.graph, per_point.normals,
-                           per_point.candidates, options, judge.axis_margin());
+  internal::classify_loops(detection.loops, points, per_point.normals, per_point.candidates,
+                           options, judge);
   internal::order_loops(detection.loops);
   per_point.loop_of_point = internal::loop_of_each_point(detection.loops, points.size());
   per_point.boundary_points = internal::reported_boundary_points(

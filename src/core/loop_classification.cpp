@@ -2,8 +2,6 @@
 
 #include "cycle_attachment.h"
 
-#include "hole_axis.h"
-
 #include <algorithm>
 #include <limits>
 #include <optional>
@@ -93,24 +91,19 @@ const std::vector<Point_id>* opening_of(const Detected_loop& loop, const Point_c
 } // namespace
 
 void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& points,
-                    const Neighborhood_graph& graph, const Normal_vectors& normals,
-                    const Boundary_candidates& candidates, const Detection_options& options,
-                    double axis_margin)
+                    const Normal_vectors& normals, const Boundary_candidates& candidates,
+                    const Detection_options& options, Loop_judge& judge)
 {
-  Point_marks marks(points.size());
   for (Detected_loop& loop : loops) {
     loop.chosen = choose(loop, options.boundary, candidates);
     const std::vector<Point_id>& boundary = loop.boundary().vertices;
     const std::optional<Vector_3> sight =
-        options.hole_plane == Hole_plane::sight
-            ? hole_axis(points, graph, normals, boundary, options.hole_classification.angle_degrees,
-                        marks)
-            : std::nullopt;
+        options.hole_plane == Hole_plane::sight ? judge.sight(boundary) : std::nullopt;
     loop.classification =
         sight ? classify_hole(normals, boundary, *sight, options.hole_classification)
               : classify_hole(points, normals, boundary, options.hole_classification,
                               options.hole_plane != Hole_plane::boundary
-                                  ? opening_of(loop, points, axis_margin)
+                                  ? opening_of(loop, points, judge.axis_margin())
                                   : nullptr);
     if (loop.is_hole())
       loop.type = loop.rimless ? Loop_type::physical : loop.classification.type;

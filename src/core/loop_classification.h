@@ -3,6 +3,8 @@
 #ifndef HOLES3D_SRC_CORE_LOOP_CLASSIFICATION_H
 #define HOLES3D_SRC_CORE_LOOP_CLASSIFICATION_H
 
+#include "loop_judgement.h"
+
 #include <holes3d/core/detection.h>
 
 #include <vector>
@@ -17,12 +19,11 @@ namespace holes3d::internal {
 /// border; a closed cycle through data is not), else the first closed one of search, minimal and
 /// constricted, else the first it has), its classification and, unless it is an outer border,
 /// its type: physical for a rimless hole (surrounded by surface by definition), else the
-/// classification's. `axis_margin` bounds how far an opening may stray from the boundary's axis
-/// (Hole_plane::opening); `graph` gives the surface around a loop (Hole_plane::sight).
+/// classification's. `judge` gives the axis a hole is seen through (Hole_plane::sight) and how far
+/// an opening may stray from the boundary's axis (Hole_plane::opening).
 void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& points,
-                    const Neighborhood_graph& graph, const Normal_vectors& normals,
-                    const Boundary_candidates& candidates, const Detection_options& options,
-                    double axis_margin);
+                    const Normal_vectors& normals, const Boundary_candidates& candidates,
+                    const Detection_options& options, Loop_judge& judge);
 
 } // namespace holes3d::internal
 

@@ -52,9 +52,10 @@ std::vector<Detected_loop> group_boundary_loops(const std::vector<std::vector<Po
 {
   std::vector<Loop_boundary> measured;
   std::vector<Loop_verdict> verdicts;
-  for (const std::vector<Point_id>& loop : loops) {
-    Loop_boundary boundary = judge.measure(loop);
-    const Loop_verdict verdict = judge.judge(boundary.metrics, judge.local_spacing(loop));
+  std::vector<Loop_boundary> boundaries = judge.measure(loops);
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    Loop_boundary& boundary = boundaries[i];
+    const Loop_verdict verdict = judge.judge(boundary.metrics, judge.local_spacing(loops[i]));
     if (verdict == Loop_verdict::no_gap)
       continue;
     if (verdict == Loop_verdict::hole &&

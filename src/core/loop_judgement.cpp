@@ -1,6 +1,7 @@
 #include "loop_judgement.h"
 
 #include "hole_axis.h"
+#include "parallel_for.h"
 
 #include <holes3d/internal/disjoint_sets.h>
 #include <holes3d/internal/vector_3.h>
@@ -34,9 +35,10 @@ std::vector<Point_id> rotate_to_shortest_closing_step(std::vector<Point_id> loop
 Loop_judge::Loop_judge(const Point_coordinates& points, const Neighborhood_graph& graph,
                        const std::vector<Boundary_criteria>& criteria,
                        const Normal_vectors& normals, double spacing, double epsilon,
-                       double irregularity, const Detection_options& options)
+                       double irregularity, const Detection_options& options, Execution execution)
     : points_(points), graph_(graph), criteria_(criteria), normals_(normals), spacing_(spacing),
-      epsilon_(epsilon), irregularity_(irregularity), options_(options), marks_(points.size())
+      epsilon_(epsilon), irregularity_(irregularity), options_(options), execution_(execution),
+      marks_([n = points.size()] { return Point_marks(n); })
 {
   probabilities_.reserve(criteria.size());
   for (const Boundary_criteria& c : criteria)
@@ -50,17 +52,94 @@ Loop_boundary Loop_judge::measure(const std::vector<Point_id>& loop)
 
 Loop_boundary Loop_judge::measure(const std::vector<Point_id>& loop, Patch_rule rule)
 {
-  std::vector<Point_id> rotated = rotate_to_shortest_closing_step(loop, points_);
-  Patch_limits limits;
-  if (rule == Patch_rule::facing) {
-    limits.normals = &normals_;
-    if (rotated.size() >= 3)
-      limits.facing_axis = hole_axis(points_, graph_, normals_, rotated,
-                                     options_.hole_classification.angle_degrees, marks_);
+  return std::move(measure(std::vector<std::vector<Point_id>>{loop}, rule).front());
+}
+
+std::vector<Loop_boundary> Loop_judge::measure(const std::vector<std::vector<Point_id>>& loops)
+{
+  return measure(loops, options_.patch_rule);
+}
+
+std::vector<Loop_boundary> Loop_judge::measure(const std::vector<std::vector<Point_id>>& loops,
+                                               Patch_rule rule)
+{
+  // A sequence not measured before gets its slots here, one thread fills them below.
+  struct Unmeasured
+  {
+    const std::vector<Point_id>* loop;
+    Loop_metrics* metrics;
+    std::optional<Vector_3>* sight; // null: known, or not needed
+    const std::optional<Vector_3>* known_sight;
+  };
+  std::vector<std::vector<Point_id>> rotated;
+  std::vector<const Loop_metrics*> metrics_of;
+  std::vector<Unmeasured> unmeasured;
+  std::vector<decltype(metrics_)::iterator> new_metrics;
+  std::vector<decltype(sights_)::iterator> new_sights;
+  for (const std::vector<Point_id>& loop : loops) {
+    rotated.push_back(rotate_to_shortest_closing_step(loop, points_));
+    const auto [metrics, is_new] = metrics_.try_emplace({rotated.back(), rule});
+    metrics_of.push_back(&metrics->second);
+    if (!is_new)
+      continue;
+    new_metrics.push_back(metrics);
+    Unmeasured u{&metrics->first.first, &metrics->second, nullptr, nullptr};
+    if (rule == Patch_rule::facing && rotated.back().size() >= 3) {
+      const auto [sight, sight_is_new] = sights_.try_emplace(rotated.back());
+      if (sight_is_new) {
+        new_sights.push_back(sight);
+        u.sight = &sight->second;
+      }
+      u.known_sight = &sight->second;
+    }
+    unmeasured.push_back(u);
   }
-  Loop_metrics metrics = measure_loop(points_, graph_, probabilities_, rotated, spacing_,
-                                      2 * epsilon_, marks_, limits);
-  return Loop_boundary{std::move(rotated), metrics};
+  // The longest first: a surface's outer border walks all of it while the rest run beside it.
+  std::stable_sort(
+      unmeasured.begin(), unmeasured.end(),
+      [](const Unmeasured& a, const Unmeasured& b) { return a.loop->size() > b.loop->size(); });
+  try {
+    parallel_for(
+        unmeasured.size(), execution_,
+        [&](std::size_t i) {
+          const Unmeasured& u = unmeasured[i];
+          Point_marks& marks = marks_.local();
+          Patch_limits limits;
+          if (rule == Patch_rule::facing) {
+            limits.normals = &normals_;
+            if (u.sight)
+              *u.sight = hole_axis(points_, graph_, normals_, *u.loop,
+                                   options_.hole_classification.angle_degrees, marks);
+            if (u.known_sight)
+              limits.facing_axis = *u.known_sight;
+          }
+          *u.metrics = measure_loop(points_, graph_, probabilities_, *u.loop, spacing_,
+                                    2 * epsilon_, marks, limits);
+        },
+        Body_lengths::uneven);
+  } catch (...) {
+    // Nothing half measured is kept.
+    for (auto metrics : new_metrics)
+      metrics_.erase(metrics);
+    for (auto sight : new_sights)
+      sights_.erase(sight);
+    throw;
+  }
+
+  std::vector<Loop_boundary> measured;
+  measured.reserve(loops.size());
+  for (std::size_t i = 0; i < loops.size(); ++i)
+    measured.push_back(Loop_boundary{std::move(rotated[i]), *metrics_of[i]});
+  return measured;
+}
+
+std::optional<Vector_3> Loop_judge::sight(const std::vector<Point_id>& loop)
+{
+  const auto [known, is_new] = sights_.try_emplace(loop);
+  if (is_new)
+    known->second = hole_axis(points_, graph_, normals_, loop,
+                              options_.hole_classification.angle_degrees, marks_.local());
+  return known->second;
 }
 
 void Loop_judge::judge_sole_borders(std::vector<Detected_loop>& loops)

@@ -4,9 +4,15 @@
 #ifndef HOLES3D_SRC_CORE_LOOP_JUDGEMENT_H
 #define HOLES3D_SRC_CORE_LOOP_JUDGEMENT_H
 
+#include "parallel_for.h"
+
 #include <holes3d/core/detection.h>
 #include <holes3d/internal/surface_patch.h>
+#include <holes3d/internal/vector_3.h>
 
+#include <map>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace holes3d::internal {
@@ -18,10 +24,11 @@ class Loop_judge
 {
 public:
   /// `spacing`: the cloud's average spacing (occupancy cells); `irregularity`: of the sampling;
-  /// `normals`: one per point (the facing patch rule).
+  /// `normals`: one per point (the facing patch rule); `execution`: how a batch is measured.
   Loop_judge(const Point_coordinates& points, const Neighborhood_graph& graph,
              const std::vector<Boundary_criteria>& criteria, const Normal_vectors& normals,
-             double spacing, double epsilon, double irregularity, const Detection_options& options);
+             double spacing, double epsilon, double irregularity, const Detection_options& options,
+             Execution execution);
 
   /// The loop started after its shortest step (a reader that checks only the closing step
   /// sees the tightest one) and its metrics, its patch covered by Detection_options::patch_rule;
@@ -29,6 +36,13 @@ public:
   Loop_boundary measure(const std::vector<Point_id>& loop);
   /// The same with the patch covered by `rule`.
   Loop_boundary measure(const std::vector<Point_id>& loop, Patch_rule rule);
+  /// `measure` of each loop, in parallel: the same results in the same order.
+  std::vector<Loop_boundary> measure(const std::vector<std::vector<Point_id>>& loops);
+  /// The same with the patch covered by `rule`.
+  std::vector<Loop_boundary> measure(const std::vector<std::vector<Point_id>>& loops,
+                                     Patch_rule rule);
+  /// The axis the hole `loop` (at least 3 ids, in order) is seen through (hole_axis), or null.
+  std::optional<Vector_3> sight(const std::vector<Point_id>& loop);
   /// The mean r_p of the loop's vertices.
   double local_spacing(const std::vector<Point_id>& loop) const;
   /// `local_spacing` of the loop's vertices.
@@ -55,7 +69,13 @@ private:
   double epsilon_;
   double irregularity_;
   const Detection_options& options_;
-  Point_marks marks_;
+  Execution execution_;
+  Per_thread<Point_marks> marks_;
+  // Each vertex sequence is measured once: a 1-cycle is often its own constriction, and a
+  // boundary's axis is asked for again when it is classified (a surface's outer border walks
+  // all of the surface for it).
+  std::map<std::pair<std::vector<Point_id>, Patch_rule>, Loop_metrics> metrics_;
+  std::map<std::vector<Point_id>, std::optional<Vector_3>> sights_;
 };
 
 } // namespace holes3d::internal

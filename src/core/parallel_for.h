@@ -9,6 +9,7 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #endif
@@ -42,6 +43,28 @@ void parallel_for(std::size_t n, Execution execution, const Body& body,
   for (std::size_t i = 0; i < n; ++i)
     body(i);
 }
+
+#ifdef CGAL_LINKED_WITH_TBB
+/// Scratch space for the bodies: one T per thread that asks for it, made by the given function
+/// the first time (`local()`).
+template <class T>
+using Per_thread = tbb::enumerable_thread_specific<T>;
+#else
+/// Without TBB everything runs on one thread.
+template <class T>
+class Per_thread
+{
+public:
+  template <class Make>
+  explicit Per_thread(Make make) : value_(make())
+  {
+  }
+  T& local() { return value_; }
+
+private:
+  T value_;
+};
+#endif
 
 } // namespace holes3d::internal
 

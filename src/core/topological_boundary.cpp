@@ -35,10 +35,6 @@
 #include "parallel_for.h"
 #include "tree_path.h"
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/enumerable_thread_specific.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -157,23 +153,7 @@ struct Cycle_analysis
 
 using internal::Point_marks;
 
-#ifdef CGAL_LINKED_WITH_TBB
-using Scratch = tbb::enumerable_thread_specific<Point_marks>;
-#else
-/// Without TBB everything runs on one thread.
-class Scratch
-{
-public:
-  template <class Make>
-  explicit Scratch(Make make) : index_(make())
-  {
-  }
-  Point_marks& local() { return index_; }
-
-private:
-  Point_marks index_;
-};
-#endif
+using Scratch = internal::Per_thread<Point_marks>;
 
 Polygon_2 project_polygon(const Point_coordinates& points, const std::vector<Point_id>& initial,
                           const Plane_frame& frame)
