@@ -316,6 +316,9 @@ TEST_CASE("extract_topological_boundaries: screening the classes by gap sites ke
     if (!inside)
       points.push_back({x, y, 0.0});
   }
+  // A lone point in the first hole: a piece of its own, inside every polygon around the hole,
+  // in none of their patches.
+  points.push_back({holes[0].x, holes[0].y, 0.0});
   const Pipeline pipeline = run_pipeline(std::move(points));
   const std::size_t n = pipeline.points.size();
   // Wider than the sampling's gaps, narrower than the holes.

@@ -112,6 +112,8 @@ public:
   }
 
   bool same_tree(Point_id u, Point_id v) const { return root_[u] == root_[v]; }
+  /// The root of v's tree: one id per connected piece of the complex.
+  Point_id root(Point_id v) const { return root_[v]; }
 
   /// The vertices of the tree path from u to v, both included.
   /// \pre same_tree(u, v).
@@ -715,8 +717,14 @@ Class_screen screen_class(const Point_coordinates& points, const Normal_vectors&
     low[a] -= reach * std::abs(frame.normal[a]) + off_plane;
     high[a] += reach * std::abs(frame.normal[a]) + off_plane;
   }
+  // A site whose point projects outside the polygon is in no patch of the class, so it
+  // witnesses none of its gaps (each kept gap has sites on its rim in the patch): waiting for
+  // it to be known would only have every class around it grow its patch (at 3M points two
+  // such sites next to a few long forest paths made 478 classes of up to a million points
+  // grow theirs).
   sites.for_each_in_box(low, high, [&](std::size_t s) {
-    if (polygon.contains(frame.project(sites[s].centre)))
+    if (polygon.contains(frame.project(sites[s].centre)) &&
+        polygon.contains(frame.project(points[sites[s].point])))
       screen.sites.push_back(static_cast<std::uint32_t>(s));
   });
   std::sort(screen.sites.begin(), screen.sites.end());
@@ -869,8 +877,14 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
     narrow_only[s] = internal::borders_only_narrow_gaps(points, complex, normals, min_hole_radius,
                                                         site_margin, sites[s], scratch.local());
   });
+  // Patches grow over complex edges from their cycle, so a site on a piece of the cloud that
+  // holds no class (a lone point, a pair) lies in no patch: it borders no gap a class keeps.
+  // Left unknown, it would have every class around it grow its patch.
+  std::vector<char> holds_class(points.size(), 0);
+  for (Edge_id e : persistence.essential_edges)
+    holds_class[forest.root(complex.edges()[e].u)] = 1;
   for (std::uint32_t s = 0; s < sites.size(); ++s)
-    if (narrow_only[s])
+    if (narrow_only[s] || !holds_class[forest.root(sites[s].point)])
       record.know_no_gap(s);
   std::vector<char> pending(sites.size(), 0);
   std::vector<std::uint32_t> waiting, analysed, reusing;
