@@ -321,12 +321,10 @@ TEST_CASE("Loop_judge: a batch measures each loop as measuring it alone does", "
       CAPTURE(int(execution), int(rule));
       internal::Loop_judge judge(points, neighborhood.graph, criteria, normals, h, 2.5 * h, 0.5,
                                  options, execution);
-      if (rule == Patch_rule::projection) {
-        // A bad id fails the whole batch and leaves nothing half measured behind.
-        std::vector<std::vector<Point_id>> bad = loops;
-        bad.push_back({0, 1, static_cast<Point_id>(points.size() + 5)});
-        CHECK_THROWS_AS(judge.measure(bad, rule), std::invalid_argument);
-      }
+      // A bad id fails the whole batch, before anything is measured or kept.
+      std::vector<std::vector<Point_id>> bad = loops;
+      bad.push_back({0, 1, static_cast<Point_id>(points.size() + 5)});
+      CHECK_THROWS_AS(judge.measure(bad, rule), std::invalid_argument);
       const std::vector<Loop_boundary> batch = judge.measure(loops, rule);
       REQUIRE(batch.size() == loops.size());
       for (std::size_t i = 0; i < loops.size(); ++i) {

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace holes3d::internal {
 
@@ -76,6 +78,12 @@ std::vector<Loop_boundary> Loop_judge::measure(const std::vector<std::vector<Poi
   std::vector<Unmeasured> unmeasured;
   std::vector<decltype(metrics_)::iterator> new_metrics;
   std::vector<decltype(sights_)::iterator> new_sights;
+  for (const std::vector<Point_id>& loop : loops)
+    for (Point_id p : loop)
+      if (p >= points_.size())
+        throw std::invalid_argument("Loop_judge::measure: loop vertex " + std::to_string(p) +
+                                    " is not a point id (" + std::to_string(points_.size()) +
+                                    " points)");
   for (const std::vector<Point_id>& loop : loops) {
     rotated.push_back(rotate_to_shortest_closing_step(loop, points_));
     const auto [metrics, is_new] = metrics_.try_emplace({rotated.back(), rule});
