@@ -128,10 +128,10 @@ double rim_floor(const Gap& gap, const std::vector<double>& min_hole_radius)
 bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_complex_2& complex,
                               const Normal_vectors& normals,
                               const std::vector<double>& min_hole_radius, double margin,
-                              const Gap_site& site, Point_marks& marks)
+                              const Gap_site& site, Point_marks& marks, double reach_epsilons)
 {
   const double epsilon = complex.epsilon();
-  const double reach = 3 * epsilon, whole = 2.4 * epsilon;
+  const double reach = reach_epsilons * epsilon, whole = (reach_epsilons - 0.6) * epsilon;
   if (!usable(normals[site.point]))
     return false;
   const Tangent_frame plane = make_tangent_frame(normals[site.point]);

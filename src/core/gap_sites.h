@@ -60,13 +60,13 @@ private:
 double rim_floor(const Gap& gap, const std::vector<double>& min_hole_radius);
 
 /// Whether no class can keep a gap at `site`: in the site's tangent plane, among the points
-/// within 3 epsilon of its centre, every gap its point borders ends within 2.4 epsilon and is
-/// narrower than `margin` x the mean min_hole_radius over its rim. A plane tilted from the
-/// tangent one shows such a gap narrower still.
+/// within R = `reach_epsilons` x epsilon of its centre, every gap its point borders ends within
+/// R - 0.6 epsilon and is narrower than `margin` x the mean min_hole_radius over its rim. A
+/// plane tilted from the tangent one shows such a gap narrower still.
 bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_complex_2& complex,
                               const Normal_vectors& normals,
                               const std::vector<double>& min_hole_radius, double margin,
-                              const Gap_site& site, Point_marks& marks);
+                              const Gap_site& site, Point_marks& marks, double reach_epsilons = 3);
 
 } // namespace holes3d::internal
 

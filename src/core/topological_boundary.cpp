@@ -871,11 +871,15 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
   });
   Gap_record record(sites.size());
   // Most sites border only gaps of the sampling, which a small patch around them shows: those
-  // are known before any class's patch.
+  // are known before any class's patch. A site that the 3 epsilon patch leaves open gets one of
+  // 6 epsilon: an elongated sampling gap not held by any small polygon otherwise had the first
+  // large class around it grow its patch (1M plane: 28 classes of 5 600-9 800 vertices).
   std::vector<char> narrow_only(sites.size());
   internal::parallel_for(sites.size(), execution, [&](std::size_t s) {
     narrow_only[s] = internal::borders_only_narrow_gaps(points, complex, normals, min_hole_radius,
-                                                        site_margin, sites[s], scratch.local());
+                                                        site_margin, sites[s], scratch.local()) ||
+                     internal::borders_only_narrow_gaps(points, complex, normals, min_hole_radius,
+                                                        site_margin, sites[s], scratch.local(), 6);
   });
   // Patches grow over complex edges from their cycle, so a site on a piece of the cloud that
   // holds no class (a lone point, a pair) lies in no patch: it borders no gap a class keeps.
