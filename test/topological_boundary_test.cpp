@@ -352,6 +352,23 @@ TEST_CASE("extract_topological_boundaries: screening the classes by gap sites ke
     }
   CHECK(plain_patches > 0);
   CHECK(screened_patches == 0);
+  // Each class's B_initial, let go while it is not worked on, comes back whole.
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    CHECK(is_closed_chain(pipeline, screened[i].initial));
+    CHECK(screened[i].initial == plain[i].initial);
+  }
+  // The detection's call gives the holes alone, in order, on one core or both.
+  std::vector<const Topological_boundary*> screened_holes;
+  for (const Topological_boundary& b : screened)
+    if (b.is_hole)
+      screened_holes.push_back(&b);
+  for (Execution execution : {Execution::sequential, Execution::parallel}) {
+    const auto only_holes = extract_hole_boundaries(
+        pipeline.points, pipeline.complex, pipeline.persistence, execution, {}, floor, normals);
+    REQUIRE(only_holes.size() == screened_holes.size());
+    for (std::size_t i = 0; i < only_holes.size(); ++i)
+      CHECK(same(only_holes[i], *screened_holes[i]));
+  }
   // Every class's screening and patch decision is sequential: both cores give the same.
   const auto parallel =
       extract_topological_boundaries(pipeline.points, pipeline.complex, pipeline.persistence,

@@ -151,6 +151,9 @@ struct Cycle_analysis
   /// for every class that reuses it.
   std::vector<std::uint32_t> gap_ids;
   double initial_length = 0;
+  /// B_initial's vertices: boundary.initial is held only while the class is worked on (on a
+  /// 10M-point plane the 521 000 classes' forest paths together took 2.2 GB).
+  std::size_t initial_size = 0;
 };
 
 using internal::Point_marks;
@@ -189,7 +192,7 @@ Cycle_analysis outline_cycle(const Point_coordinates& points, const Rips_complex
   const Rips_edge& edge = complex.edges()[essential_edge];
   result.initial = forest.path(edge.u, edge.v);
   const std::vector<Point_id>& initial = result.initial;
-  const std::size_t m = initial.size();
+  const std::size_t m = analysis.initial_size = initial.size();
   for (std::size_t i = 0; i < m; ++i)
     analysis.initial_length += distance(points[initial[i]], points[initial[(i + 1) % m]]);
 
@@ -197,6 +200,22 @@ Cycle_analysis outline_cycle(const Point_coordinates& points, const Rips_complex
   result.plane_point = result.centre = frame.origin;
   result.plane_normal = frame.normal;
   return analysis;
+}
+
+/// Traces a class's B_initial again (see Cycle_analysis::initial_size).
+void trace_initial(const Rips_complex_2& complex, const Rooted_forest& forest,
+                   Cycle_analysis& analysis)
+{
+  if (analysis.boundary.initial.empty()) {
+    const Rips_edge& edge = complex.edges()[analysis.boundary.essential_edge];
+    analysis.boundary.initial = forest.path(edge.u, edge.v);
+  }
+}
+
+/// Empties `ids` and gives its memory back (assigning {} keeps the capacity).
+void release(std::vector<Point_id>& ids)
+{
+  std::vector<Point_id>().swap(ids);
 }
 
 /// P_interior and the gaps of an outlined class.
@@ -622,9 +641,11 @@ void point_ray_at_far_rim(Region& region, const Gap& gap, const Point_marks& loc
 /// (the centre is inside the polygon): it is the incumbent, replaced only by a strictly shorter
 /// cycle; B_min is in turn the incumbent of the constriction.
 void find_minimal_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
+                        const Rooted_forest& forest,
                         const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
                         Cycle_analysis& analysis, const Gap& gap, bool reused, Point_marks& local)
 {
+  trace_initial(complex, forest, analysis);
   Topological_boundary& result = analysis.boundary;
   result.is_hole = true;
   result.empty_radius = gap.radius;
@@ -761,7 +782,8 @@ public:
   }
 
   /// The gaps of a class whose sites are all known, widest first.
-  void reuse(const Point_coordinates& points, Cycle_analysis& analysis,
+  void reuse(const Point_coordinates& points, const Rips_complex_2& complex,
+             const Rooted_forest& forest, Cycle_analysis& analysis,
              const std::vector<std::uint32_t>& sites) const
   {
     std::vector<std::uint32_t> ids;
@@ -771,7 +793,9 @@ public:
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     if (ids.empty())
       return;
+    trace_initial(complex, forest, analysis);
     const Polygon_2 polygon = project_polygon(points, analysis.boundary.initial, analysis.frame);
+    release(analysis.boundary.initial);
     std::vector<std::pair<double, std::uint32_t>> inside;
     for (std::uint32_t id : ids)
       if (polygon.has_odd_crossings(analysis.frame.project(gaps_[id].centre)))
@@ -785,7 +809,7 @@ public:
   }
 
   /// Records an analysed class's gaps and what its patch tells of its sites, and lets the
-  /// patch go (the minimal cycle's search grows it again).
+  /// patch and B_initial go (the minimal cycle's search grows them again).
   void record(const internal::Gap_sites& all_sites, Cycle_analysis& analysis,
               const std::vector<std::uint32_t>& sites)
   {
@@ -808,7 +832,8 @@ public:
         if (std::binary_search(analysis.gaps[t].rim.begin(), analysis.gaps[t].rim.end(), p))
           gaps_here.push_back(base + t);
     }
-    analysis.boundary.interior = {};
+    release(analysis.boundary.interior);
+    release(analysis.boundary.initial);
   }
 
 private:
@@ -857,6 +882,7 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
   if (!in_parts(0.0, screen_share, [&](std::size_t i) {
         analyses[i] = outline_cycle(points, complex, forest, persistence.essential_edges[i]);
         screens[i] = screen_class(points, normals, sites, analyses[i]);
+        release(analyses[i].boundary.initial);
       }))
     return false;
   // Small polygons first: their patches are small, and the gaps they find stand for those of
@@ -866,8 +892,8 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
   for (std::uint32_t i = 0; i < k; ++i)
     order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return std::make_pair(analyses[a].boundary.initial.size(), a) <
-           std::make_pair(analyses[b].boundary.initial.size(), b);
+    return std::make_pair(analyses[a].initial_size, a) <
+           std::make_pair(analyses[b].initial_size, b);
   });
   Gap_record record(sites.size());
   // Most sites border only gaps of the sampling, which a small patch around them shows: those
@@ -918,12 +944,13 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
     internal::parallel_for(
         analysed.size(), execution,
         [&](std::size_t j) {
+          trace_initial(complex, forest, analyses[analysed[j]]);
           find_cycle_gaps(points, complex, analyses[analysed[j]], scratch.local());
           drop_sampling_gaps(analyses[analysed[j]], min_hole_radius);
         },
         internal::Body_lengths::uneven);
     internal::parallel_for(reusing.size(), execution, [&](std::size_t j) {
-      record.reuse(points, analyses[reusing[j]], screens[reusing[j]].sites);
+      record.reuse(points, complex, forest, analyses[reusing[j]], screens[reusing[j]].sites);
       reused[reusing[j]] = 1;
     });
     for (std::uint32_t i : analysed) {
@@ -938,13 +965,15 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
   return true;
 }
 
-} // namespace
+/// Which classes extract_boundaries returns.
+enum class Classes { all, holes };
 
-std::vector<Topological_boundary> extract_topological_boundaries(
-    const Point_coordinates& points, const Rips_complex_2& complex, const Persistence& persistence,
-    Execution execution, const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
-    const std::vector<double>& min_hole_radius, const Normal_vectors& normals,
-    const std::function<bool(double)>& progress)
+std::vector<Topological_boundary>
+extract_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
+                   const Persistence& persistence, Execution execution,
+                   const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
+                   const std::vector<double>& min_hole_radius, const Normal_vectors& normals,
+                   const std::function<bool(double)>& progress, Classes classes)
 {
   if (points.size() != complex.number_of_vertices())
     throw std::invalid_argument("extract_topological_boundaries: the cloud has " +
@@ -1006,6 +1035,7 @@ std::vector<Topological_boundary> extract_topological_boundaries(
           analyses[i] = outline_cycle(points, complex, forest, persistence.essential_edges[i]);
           find_cycle_gaps(points, complex, analyses[i], scratch.local());
           drop_sampling_gaps(analyses[i], min_hole_radius);
+          release(analyses[i].boundary.initial);
         }))
       return {};
   } else {
@@ -1028,7 +1058,7 @@ std::vector<Topological_boundary> extract_topological_boundaries(
         end - begin, execution,
         [&](std::size_t j) {
           const std::size_t i = holes[begin + j];
-          find_minimal_cycle(points, complex, shortcut_vertices, analyses[i],
+          find_minimal_cycle(points, complex, forest, shortcut_vertices, analyses[i],
                              analyses[i].gaps[matched[i]], reused[i] != 0, scratch.local());
         },
         internal::Body_lengths::uneven);
@@ -1036,10 +1066,41 @@ std::vector<Topological_boundary> extract_topological_boundaries(
                               (1 - analysis_share) * double(part + 1) / double(searched_parts)))
       return {};
   }
-  std::vector<Topological_boundary> boundaries(k);
+  std::vector<Topological_boundary> boundaries;
+  if (classes == Classes::holes) {
+    for (std::size_t i : holes)
+      boundaries.push_back(std::move(analyses[i].boundary));
+    return boundaries;
+  }
+  internal::parallel_for(k, execution,
+                         [&](std::size_t i) { trace_initial(complex, forest, analyses[i]); });
+  boundaries.resize(k);
   for (std::size_t i = 0; i < k; ++i)
     boundaries[i] = std::move(analyses[i].boundary);
   return boundaries;
+}
+
+} // namespace
+
+std::vector<Topological_boundary> extract_topological_boundaries(
+    const Point_coordinates& points, const Rips_complex_2& complex, const Persistence& persistence,
+    Execution execution, const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
+    const std::vector<double>& min_hole_radius, const Normal_vectors& normals,
+    const std::function<bool(double)>& progress)
+{
+  return extract_boundaries(points, complex, persistence, execution, shortcut_vertices,
+                            min_hole_radius, normals, progress, Classes::all);
+}
+
+std::vector<Topological_boundary>
+extract_hole_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
+                        const Persistence& persistence, Execution execution,
+                        const std::vector<std::array<Point_id, 2>>& shortcut_vertices,
+                        const std::vector<double>& min_hole_radius, const Normal_vectors& normals,
+                        const std::function<bool(double)>& progress)
+{
+  return extract_boundaries(points, complex, persistence, execution, shortcut_vertices,
+                            min_hole_radius, normals, progress, Classes::holes);
 }
 
 } // namespace holes3d

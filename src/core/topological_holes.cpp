@@ -3,7 +3,6 @@
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
 
-#include <algorithm>
 #include <array>
 
 namespace holes3d::internal {
@@ -24,9 +23,12 @@ Topological_holes find_topological_holes(const Point_coordinates& points,
       build_rips_complex_2(points, neighborhood.graph, neighborhood.scale.epsilon, execution);
   if (!clock.start("persistence", fraction + 0.25 * share))
     return result;
-  const Persistence persistence = compute_persistence(complex, reduction, execution);
+  Persistence persistence = compute_persistence(complex, reduction, execution);
   result.betti_0 = persistence.betti_0;
   result.betti_1 = persistence.betti_1;
+  // The cycles need the forest and the essential edges, not the pairs: 12 bytes per edge
+  // (720 MB at 10M points).
+  std::vector<Persistence_pair>().swap(persistence.pairs);
   if (!clock.start("cycles", fraction + 0.55 * share))
     return result;
   std::vector<std::array<Point_id, 2>> shortcuts(points.size());
@@ -48,13 +50,10 @@ Topological_holes find_topological_holes(const Point_coordinates& points,
     cancelled = !clock.advance(fraction + (0.55 + 0.44 * done) * share);
     return !cancelled;
   };
-  result.cycles = extract_topological_boundaries(points, complex, persistence, execution, shortcuts,
-                                                 min_hole_radius, screen_normals, progress);
+  result.cycles = extract_hole_boundaries(points, complex, persistence, execution, shortcuts,
+                                          min_hole_radius, screen_normals, progress);
   if (cancelled)
     return result;
-  result.cycles.erase(std::remove_if(result.cycles.begin(), result.cycles.end(),
-                                     [](const Topological_boundary& b) { return !b.is_hole; }),
-                      result.cycles.end());
   result.completed = true;
   return result;
 }

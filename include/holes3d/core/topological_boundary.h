@@ -71,6 +71,17 @@ std::vector<Topological_boundary> extract_topological_boundaries(
     const std::vector<double>& min_hole_radius = {}, const Normal_vectors& normals = {},
     const std::function<bool(double)>& progress = {});
 
+/// The boundaries extract_topological_boundaries gives that surround a hole (is_hole), in the
+/// same order, with the same errors: the detection's call. The other classes' B_initial are
+/// never traced twice nor returned (on a 10M-point plane 521 000 classes, 2.2 GB of paths).
+std::vector<Topological_boundary>
+extract_hole_boundaries(const Point_coordinates& points, const Rips_complex_2& complex,
+                        const Persistence& persistence, Execution execution = Execution::sequential,
+                        const std::vector<std::array<Point_id, 2>>& shortcut_vertices = {},
+                        const std::vector<double>& min_hole_radius = {},
+                        const Normal_vectors& normals = {},
+                        const std::function<bool(double)>& progress = {});
+
 } // namespace holes3d
 
 #endif // HOLES3D_CORE_TOPOLOGICAL_BOUNDARY_H
