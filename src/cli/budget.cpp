@@ -125,8 +125,14 @@ double estimate_scale()
 
 double estimated_bytes(double points, const Size_estimate& estimate)
 {
-  // Measured peaks (plane, 0.8-5.5 M edges): ~120 bytes per edge, graph and complex together.
-  return estimate_scale() * (200 * points + 48 * estimate.graph_edges + 80 * estimate.rips_edges);
+  // detect's peak on uniform planes of 1M to 10M points (stop 24): per point the coordinates,
+  // normals and criteria (~130 bytes) and the cycles' largest regions (~230), per estimated
+  // graph edge ~9, per Rips edge the complex's 32; a fifth more for other clouds. Whatever the
+  // size, the worker threads' stacks and the allocator's arenas take a few MB more.
+  constexpr double margin = 1.2, threads_and_arenas = 6e6;
+  return estimate_scale() *
+         (margin * (360 * points + 9 * estimate.graph_edges + 32 * estimate.rips_edges) +
+          threads_and_arenas);
 }
 
 namespace {

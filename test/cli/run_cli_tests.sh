@@ -666,23 +666,23 @@ expect_error "--max-memory 1k: refused, naming what the program and the cloud ta
 taken=$(grep -o 'already take [0-9.]* MB' "$tmp/err" | grep -o '[0-9.]*')
 # more_than_taken MB: that many MB above what the program and the cloud take, in bytes.
 more_than_taken() { python3 -c 'import sys; print(int((float(sys.argv[1]) + float(sys.argv[2])) * 1e6))' "$taken" "$1"; }
-# On medium.ply betti (k = 12) needs about 6 MB more for the k nearest alone, 12 MB more at the
-# default radius; detect (k = 24) about 10 MB more for the k nearest.
+# On medium.ply betti (k = 12) needs about 10.6 MB more for the k nearest alone, 13.8 MB more
+# at the default radius; detect (k = 24) about 11.6 MB more for the k nearest.
 expect_error "--max-memory: the default radius refused, a smaller one named" \
   "the default radius \(2.5 x spacing, about [0-9.]+\) would need about [0-9.]+ MB for an estimated [0-9.e+]+ edges, more than the memory budget of [0-9.]+ MB \(--max-memory\); a --radius up to about [0-9.]+ fits$" \
-  betti "$in/medium.ply" --k 12 --max-memory "$(more_than_taken 9)"
+  betti "$in/medium.ply" --k 12 --max-memory "$(more_than_taken 12.2)"
 named=$(grep -o 'up to about [0-9.]*' "$tmp/err" | grep -o '[0-9.]*$')
 # Half a MB more: what the program takes varies by that much between runs. The estimate accepts
 # the radius named; in a sanitizer build (whose allocations are larger than the estimate counts)
 # the guard may then stop the run.
-run betti "$in/medium.ply" --k 12 --radius "$named" --max-memory "$(more_than_taken 9.5)" -q
+run betti "$in/medium.ply" --k 12 --radius "$named" --max-memory "$(more_than_taken 12.7)" -q
 if [ "$rc" -eq 0 ] || { [ "$rc" -eq 2 ] && grep -q "the run grew past the memory budget" "$tmp/err"; }; then
   pass "--max-memory: the estimate accepts the radius named"
 else
   fail "--max-memory: the radius named" "rc $rc: $(head -c 300 "$tmp/err")"
 fi
 expect_error "--max-memory: detect refuses k 24" "--k 24: the k nearest neighbours alone would need about [0-9.]+ MB .*; use a smaller --k" \
-  detect "$in/medium.ply" --max-memory "$(more_than_taken 5)" --out "$in/d_memory2"
+  detect "$in/medium.ply" --max-memory "$(more_than_taken 10)" --out "$in/d_memory2"
 expect_error "--max-memory: cycles" "memory budget (of|is) [0-9.]+ [kM]B \(--max-memory\)" cycles "$good" --max-memory 1000kB --out "$in/d_memory.txt"
 # A run that outgrows its estimate is stopped at the budget. The estimate foresees the stages
 # of the clouds here (it is above their peaks); HOLES3D_TEST_ESTIMATE_SCALE shrinks it tenfold,
