@@ -3,6 +3,7 @@
 #include <holes3d/core/nearest_neighbors.h>
 
 #include "parallel_for.h"
+#include "release_memory.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Fuzzy_sphere.h>
@@ -102,7 +103,7 @@ Nearest_neighbors::Nearest_neighbors(const Point_coordinates& points, std::size_
       CGAL::Spatial_sort_traits_adapter_3<Kernel, Point_map>(Point_map(s.cgal_points.data())),
       CGAL::Hilbert_sort_middle_policy());
   s.order.assign(hilbert.begin(), hilbert.end());
-  hilbert = {};
+  internal::release_memory(hilbert);
   const std::vector<Point_id>& order = s.order;
   for (std::size_t j = 0; j < n; ++j)
     s.cgal_points[j] = Point_3(points[order[j]][0], points[order[j]][1], points[order[j]][2]);
@@ -295,9 +296,9 @@ Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
                        incoming[*t].fetch_sub(1, std::memory_order_relaxed)] =
             static_cast<Point_id>(j);
   });
-  nearest_rows = {};
-  wider_rows = {};
-  std::vector<std::atomic<std::uint32_t>>().swap(incoming);
+  internal::release_memory(nearest_rows);
+  internal::release_memory(wider_rows);
+  internal::release_memory(incoming);
 
   // From slots to ids: each row moves to its point's place, its slots turned into ids.
   std::vector<Point_id> slot_of(n);

@@ -33,6 +33,7 @@
 #include "enclosure_bound.h"
 #include "gap_sites.h"
 #include "parallel_for.h"
+#include "release_memory.h"
 #include "tree_path.h"
 
 #include <algorithm>
@@ -210,12 +211,6 @@ void trace_initial(const Rips_complex_2& complex, const Rooted_forest& forest,
     const Rips_edge& edge = complex.edges()[analysis.boundary.essential_edge];
     analysis.boundary.initial = forest.path(edge.u, edge.v);
   }
-}
-
-/// Empties `ids` and gives its memory back (assigning {} keeps the capacity).
-void release(std::vector<Point_id>& ids)
-{
-  std::vector<Point_id>().swap(ids);
 }
 
 /// P_interior and the gaps of an outlined class.
@@ -795,7 +790,7 @@ public:
       return;
     trace_initial(complex, forest, analysis);
     const Polygon_2 polygon = project_polygon(points, analysis.boundary.initial, analysis.frame);
-    release(analysis.boundary.initial);
+    internal::release_memory(analysis.boundary.initial);
     std::vector<std::pair<double, std::uint32_t>> inside;
     for (std::uint32_t id : ids)
       if (polygon.has_odd_crossings(analysis.frame.project(gaps_[id].centre)))
@@ -832,8 +827,8 @@ public:
         if (std::binary_search(analysis.gaps[t].rim.begin(), analysis.gaps[t].rim.end(), p))
           gaps_here.push_back(base + t);
     }
-    release(analysis.boundary.interior);
-    release(analysis.boundary.initial);
+    internal::release_memory(analysis.boundary.interior);
+    internal::release_memory(analysis.boundary.initial);
   }
 
 private:
@@ -882,7 +877,7 @@ bool screen_classes(const Point_coordinates& points, const Rips_complex_2& compl
   if (!in_parts(0.0, screen_share, [&](std::size_t i) {
         analyses[i] = outline_cycle(points, complex, forest, persistence.essential_edges[i]);
         screens[i] = screen_class(points, normals, sites, analyses[i]);
-        release(analyses[i].boundary.initial);
+        internal::release_memory(analyses[i].boundary.initial);
       }))
     return false;
   // Small polygons first: their patches are small, and the gaps they find stand for those of
@@ -1035,7 +1030,7 @@ extract_boundaries(const Point_coordinates& points, const Rips_complex_2& comple
           analyses[i] = outline_cycle(points, complex, forest, persistence.essential_edges[i]);
           find_cycle_gaps(points, complex, analyses[i], scratch.local());
           drop_sampling_gaps(analyses[i], min_hole_radius);
-          release(analyses[i].boundary.initial);
+          internal::release_memory(analyses[i].boundary.initial);
         }))
       return {};
   } else {

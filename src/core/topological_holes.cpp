@@ -3,6 +3,8 @@
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
 
+#include "release_memory.h"
+
 #include <array>
 
 namespace holes3d::internal {
@@ -28,7 +30,7 @@ Topological_holes find_topological_holes(const Point_coordinates& points,
   result.betti_1 = persistence.betti_1;
   // The cycles need the forest and the essential edges, not the pairs: 12 bytes per edge
   // (720 MB at 10M points).
-  std::vector<Persistence_pair>().swap(persistence.pairs);
+  internal::release_memory(persistence.pairs);
   if (!clock.start("cycles", fraction + 0.55 * share))
     return result;
   std::vector<std::array<Point_id, 2>> shortcuts(points.size());
