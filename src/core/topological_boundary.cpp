@@ -183,6 +183,17 @@ Region grow_region(const Point_coordinates& points, const Rips_complex_2& comple
       local);
 }
 
+/// Traces a class's B_initial, the forest path closed by its essential edge, unless it holds
+/// it (see Cycle_analysis::initial_size).
+void trace_initial(const Rips_complex_2& complex, const Rooted_forest& forest,
+                   Cycle_analysis& analysis)
+{
+  if (analysis.boundary.initial.empty()) {
+    const Rips_edge& edge = complex.edges()[analysis.boundary.essential_edge];
+    analysis.boundary.initial = forest.path(edge.u, edge.v);
+  }
+}
+
 /// B_initial of an essential edge, its length and plane: all a class needs before its patch.
 Cycle_analysis outline_cycle(const Point_coordinates& points, const Rips_complex_2& complex,
                              const Rooted_forest& forest, Edge_id essential_edge)
@@ -190,8 +201,7 @@ Cycle_analysis outline_cycle(const Point_coordinates& points, const Rips_complex
   Cycle_analysis analysis;
   Topological_boundary& result = analysis.boundary;
   result.essential_edge = essential_edge;
-  const Rips_edge& edge = complex.edges()[essential_edge];
-  result.initial = forest.path(edge.u, edge.v);
+  trace_initial(complex, forest, analysis);
   const std::vector<Point_id>& initial = result.initial;
   const std::size_t m = analysis.initial_size = initial.size();
   for (std::size_t i = 0; i < m; ++i)
@@ -201,16 +211,6 @@ Cycle_analysis outline_cycle(const Point_coordinates& points, const Rips_complex
   result.plane_point = result.centre = frame.origin;
   result.plane_normal = frame.normal;
   return analysis;
-}
-
-/// Traces a class's B_initial again (see Cycle_analysis::initial_size).
-void trace_initial(const Rips_complex_2& complex, const Rooted_forest& forest,
-                   Cycle_analysis& analysis)
-{
-  if (analysis.boundary.initial.empty()) {
-    const Rips_edge& edge = complex.edges()[analysis.boundary.essential_edge];
-    analysis.boundary.initial = forest.path(edge.u, edge.v);
-  }
 }
 
 /// P_interior and the gaps of an outlined class.
