@@ -355,25 +355,32 @@ TEST_CASE("detect_holes: every route gives the same probabilities, Betti numbers
   CHECK(boundaries(one_call) == boundaries(coordinates));
   CHECK(one_call.per_point.boundary_points == coordinates.per_point.boundary_points);
 
-  // Stage by stage with each stage's defaults.
-  const Neighborhood neighborhood = build_neighborhood(points);
+  // Stage by stage with each stage's defaults, on the points in the order detect_holes runs
+  // them (the average spacing is a sum over the points, and the sum's last bit follows their
+  // order).
+  const Spatial_order order(plate().points);
+  const Point_set arranged =
+      point_set({order.arrange(plate().points), order.arrange(plate().normals)}, false);
+  const Neighborhood neighborhood = build_neighborhood(arranged);
   CHECK(neighborhood.scale.epsilon == one_call.diagnostics.scale.epsilon);
   CHECK(neighborhood.scale.k == one_call.diagnostics.scale.k);
   const std::vector<Boundary_criteria> criteria =
-      estimate_boundary_probabilities(points, neighborhood.graph);
+      estimate_boundary_probabilities(arranged, neighborhood.graph);
   REQUIRE(criteria.size() == one_call.per_point.criteria.size());
   std::size_t different = 0;
-  for (std::size_t p = 0; p < criteria.size(); ++p)
-    different += criteria[p].probability != one_call.per_point.criteria[p].probability;
+  for (Point_id p = 0; p < criteria.size(); ++p)
+    different +=
+        criteria[p].probability != one_call.per_point.criteria[order.original(p)].probability;
   CHECK(different == 0);
-  const Topology topology = compute_topology(points);
+  const Topology topology = compute_topology(arranged);
   CHECK(topology.persistence.betti_0 == *one_call.diagnostics.betti_0);
   CHECK(topology.persistence.betti_1 == *one_call.diagnostics.betti_1);
+  CHECK(compute_topology(points).persistence.betti_1 == *one_call.diagnostics.betti_1);
   const Rips_complex_2 complex =
-      build_rips_complex_2(points, neighborhood.graph, neighborhood.scale.epsilon);
+      build_rips_complex_2(arranged, neighborhood.graph, neighborhood.scale.epsilon);
   const Persistence persistence = compute_persistence(complex);
   CHECK(persistence.essential_edges == topology.persistence.essential_edges);
-  CHECK(extract_topological_boundaries(points, complex, persistence).size() ==
+  CHECK(extract_topological_boundaries(arranged, complex, persistence).size() ==
         topology.boundaries.size());
 }
 

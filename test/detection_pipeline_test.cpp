@@ -2,6 +2,7 @@
 // outer border as closed loops on their rims, by each method; its bookkeeping; determinism.
 #include <holes3d/core/detection.h>
 #include <holes3d/core/option_choices.h>
+#include <holes3d/core/spatial_order.h>
 
 #include <holes3d/tools/synthetic_scenes.h>
 
@@ -19,6 +20,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace holes3d;
@@ -397,8 +399,12 @@ TEST_CASE("detect_holes_in_coordinates: from the scale pass, the result of the p
           "[loops]")
 {
   const Detection a = detect(Detection_method::combined);
+  // The points as detect_holes_in_coordinates runs them: in their Hilbert order.
+  const Spatial_order order(cloud());
+  const Point_coordinates arranged = order.arrange(cloud());
   const Detection b = detect_holes_in_coordinates(
-      Nearest_neighbors(cloud(), Detection_options().neighborhood.k, Execution::parallel));
+      Nearest_neighbors(arranged, Detection_options().neighborhood.k, Execution::parallel), {},
+      nullptr, Execution::sequential, {}, &order);
   CHECK(a.diagnostics.graph_edges == b.diagnostics.graph_edges);
   CHECK(a.diagnostics.scale.average_spacing == b.diagnostics.scale.average_spacing);
   CHECK(a.per_point.normals == b.per_point.normals);
@@ -411,6 +417,76 @@ TEST_CASE("detect_holes_in_coordinates: from the scale pass, the result of the p
   other_k.neighborhood.k = 12;
   CHECK_THROWS_AS(detect_holes_in_coordinates(Nearest_neighbors(cloud(), 24), other_k),
                   std::invalid_argument);
+}
+
+TEST_CASE("detect_holes_in_coordinates: the result does not depend on the points' order",
+          "[loops][determinism]")
+{
+  // The cloud shuffled: shuffled[i] = cloud()[moved[i]].
+  const Point_coordinates& points = cloud();
+  std::vector<Point_id> moved(points.size());
+  for (Point_id i = 0; i < moved.size(); ++i)
+    moved[i] = i;
+  test::Random random(5);
+  for (std::size_t i = moved.size() - 1; i > 0; --i)
+    std::swap(moved[i], moved[random.next() % (i + 1)]);
+  Point_coordinates shuffled;
+  for (Point_id i : moved)
+    shuffled.push_back(points[i]);
+  const auto renamed = [&](std::vector<Point_id> ids) {
+    for (Point_id& p : ids)
+      p = moved[p];
+    return ids;
+  };
+  const auto ascending = [](std::vector<Point_id> ids) {
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+
+  const Detection a = detect(Detection_method::combined);
+  const Detection b =
+      detect_holes_in_coordinates(shuffled, Detection_options(), nullptr, Execution::parallel);
+  REQUIRE(a.loops.size() == true_holes().size() + 1);
+  // The same loops, with the same vertices in the same order; listed by their smallest id,
+  // which the shuffle changes.
+  REQUIRE(a.loops.size() == b.loops.size());
+  std::vector<std::int32_t> b_loop(a.loops.size(), -1);
+  for (std::size_t h = 0; h < a.loops.size(); ++h)
+    for (std::size_t g = 0; g < b.loops.size(); ++g)
+      if (ascending(a.loops[h].boundary().vertices) ==
+          ascending(renamed(b.loops[g].boundary().vertices)))
+        b_loop[h] = static_cast<std::int32_t>(g);
+  for (std::size_t h = 0; h < a.loops.size(); ++h) {
+    CAPTURE(h);
+    REQUIRE(b_loop[h] >= 0);
+    const Detected_loop &x = a.loops[h], &y = b.loops[static_cast<std::size_t>(b_loop[h])];
+    CHECK(x.type == y.type);
+    CHECK(x.chosen == y.chosen);
+    for (const auto& [from_a, from_b] :
+         {std::pair{&x.search, &y.search}, std::pair{&x.minimal, &y.minimal},
+          std::pair{&x.constricted, &y.constricted}}) {
+      REQUIRE(from_a->has_value() == from_b->has_value());
+      if (*from_a)
+        CHECK((*from_a)->vertices == renamed((*from_b)->vertices));
+    }
+  }
+  CHECK(a.per_point.boundary_points == ascending(renamed(b.per_point.boundary_points)));
+  CHECK(a.per_point.candidates.ids == ascending(renamed(b.per_point.candidates.ids)));
+  REQUIRE(b.per_point.criteria.size() == points.size());
+  for (Point_id i = 0; i < points.size(); ++i) {
+    CAPTURE(i);
+    const Point_id p = moved[i];
+    const std::int32_t on = a.per_point.loop_of_point[p];
+    CHECK((on < 0 ? -1 : b_loop[static_cast<std::size_t>(on)]) == b.per_point.loop_of_point[i]);
+    CHECK(a.per_point.normals[p] == b.per_point.normals[i]);
+    CHECK(a.per_point.candidates.is_candidate[p] == b.per_point.candidates.is_candidate[i]);
+    const Boundary_criteria &x = a.per_point.criteria[p], &y = b.per_point.criteria[i];
+    CHECK(x.probability == y.probability);
+    CHECK(x.max_angle_vertices[0] == moved[y.max_angle_vertices[0]]);
+    CHECK(x.max_angle_vertices[1] == moved[y.max_angle_vertices[1]]);
+  }
+  CHECK(a.diagnostics.betti_1 == b.diagnostics.betti_1);
+  CHECK(a.diagnostics.warnings.size() == b.diagnostics.warnings.size());
 }
 
 TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options", "[loops]")
@@ -475,6 +551,11 @@ TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options
   }
   const Normal_vectors fewer(points.size() - 1, {0, 0, 1});
   CHECK_THROWS_AS(detect_holes_in_coordinates(points, {}, &fewer), std::invalid_argument);
+  // The error names the caller's point, not its place in the order the stages run in.
+  Normal_vectors one_zero(points.size(), {0, 0, 1});
+  one_zero[37] = {0, 0, 0};
+  CHECK_THROWS_WITH(detect_holes_in_coordinates(points, {}, &one_zero),
+                    "detect_holes: the normal of point 37 is zero or not finite");
   Detection_options no_k;
   no_k.neighborhood.k = 0;
   CHECK_THROWS_AS(detect_holes_in_coordinates(points, no_k), std::invalid_argument);

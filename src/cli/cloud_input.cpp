@@ -5,12 +5,15 @@
 #include "budget.h"
 #include "graph_estimate.h"
 
+#include <holes3d/core/spatial_order.h>
 #include <holes3d/io/read_point_cloud.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <optional>
+#include <utility>
 
 namespace holes3d::cli {
 
@@ -102,6 +105,24 @@ Nearest_neighbors checked_nearest_neighbors(const Point_coordinates& points,
               << default_advice() << std::endl;
   clock.stop();
   return nearest;
+}
+
+Detection checked_detection(const Point_coordinates& points, const Normal_vectors* normals,
+                            const std::string& path, const Detection_options& options,
+                            Execution execution, Stage_clock& clock,
+                            const Progress_callback& progress)
+{
+  clock.start("order", 0);
+  const Spatial_order order(points);
+  const Point_coordinates arranged = order.arrange(points);
+  std::optional<Normal_vectors> arranged_normals;
+  if (normals)
+    arranged_normals = order.arrange(*normals);
+  Nearest_neighbors nearest =
+      checked_nearest_neighbors(arranged, path, options.neighborhood, execution, clock);
+  return detect_holes_in_coordinates(std::move(nearest), options,
+                                     arranged_normals ? &*arranged_normals : nullptr, execution,
+                                     progress, &order);
 }
 
 } // namespace holes3d::cli

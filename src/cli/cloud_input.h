@@ -3,6 +3,7 @@
 #ifndef HOLES3D_CLI_CLOUD_INPUT_H
 #define HOLES3D_CLI_CLOUD_INPUT_H
 
+#include <holes3d/core/detection.h>
 #include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/stage_clock.h>
@@ -35,6 +36,15 @@ Nearest_neighbors checked_nearest_neighbors(const Point_coordinates& points,
                                             const std::string& path,
                                             const Neighborhood_options& options,
                                             Execution execution, Stage_clock& clock);
+
+/// detect_holes_in_coordinates on `points` (and `normals`) arranged in their Hilbert order
+/// (Spatial_order, timed as stage "order"), from checked_nearest_neighbors' pass; the result
+/// names the cloud's ids.
+/// \throws as checked_nearest_neighbors and detect_holes_in_coordinates.
+Detection checked_detection(const Point_coordinates& points, const Normal_vectors* normals,
+                            const std::string& path, const Detection_options& options,
+                            Execution execution, Stage_clock& clock,
+                            const Progress_callback& progress = {});
 
 } // namespace holes3d::cli
 

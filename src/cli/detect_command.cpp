@@ -12,7 +12,6 @@
 #include "stage_display.h"
 
 #include <holes3d/core/detection.h>
-#include <holes3d/core/nearest_neighbors.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -203,11 +202,9 @@ void run_detect_command(const Detect_arguments& arguments)
   if (arguments.estimate_normals)
     input.normals.reset();
   record.points = input.points.size();
-  Nearest_neighbors nearest =
-      checked_nearest_neighbors(input.points, cloud, options.neighborhood, execution, clock);
-
-  const Detection detection = detect_holes_in_coordinates(
-      std::move(nearest), options, input.normals ? &*input.normals : nullptr, execution, display);
+  const Detection detection =
+      checked_detection(input.points, input.normals ? &*input.normals : nullptr, cloud, options,
+                        execution, clock, display);
   record.seconds.insert(record.seconds.end(), detection.diagnostics.seconds.begin(),
                         detection.diagnostics.seconds.end());
   // report.json gets the total up to here; the terminal output adds the writing.

@@ -44,10 +44,8 @@ void evaluate_reference_mesh(const Evaluate_options& options)
   const Reference_scene scene = read_reference_scene(options.reference, options.samples);
   Stage_seconds untimed;
   Stage_clock clock(untimed);
-  Nearest_neighbors nearest = checked_nearest_neighbors(
-      scene.points, options.reference, options.detection.neighborhood, Execution::parallel, clock);
-  const Detection detection = detect_holes_in_coordinates(std::move(nearest), options.detection,
-                                                          nullptr, Execution::parallel);
+  const Detection detection = checked_detection(scene.points, nullptr, options.reference,
+                                                options.detection, Execution::parallel, clock);
   std::vector<Scored_loop> loops;
   for (const Detected_loop& loop : detection.loops)
     loops.push_back({loop.type, loop.boundary().vertices});

@@ -15,6 +15,7 @@ std::string describe(const std::string& stage)
 {
   static const std::map<std::string, std::string> descriptions = {
       {"read", "reading the cloud"},
+      {"order", "ordering the points along a Hilbert curve"},
       {"nearest", "finding the nearest neighbours"},
       {"estimate", "checking the size of the graph"},
       {"neighborhood", "building the neighbourhood graph"},

@@ -3,15 +3,20 @@
 #include <holes3d/internal/vector_3.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace holes3d::internal {
 
-void order_loops(std::vector<Detected_loop>& loops)
+void order_loops(std::vector<Detected_loop>& loops, const Spatial_order* order)
 {
-  std::sort(loops.begin(), loops.end(), [](const Detected_loop& a, const Detected_loop& b) {
-    const auto& va = a.boundary().vertices;
-    const auto& vb = b.boundary().vertices;
-    return *std::min_element(va.begin(), va.end()) < *std::min_element(vb.begin(), vb.end());
+  const auto smallest_id = [order](const Detected_loop& loop) {
+    Point_id smallest = std::numeric_limits<Point_id>::max();
+    for (Point_id p : loop.boundary().vertices)
+      smallest = std::min(smallest, order ? order->original(p) : p);
+    return smallest;
+  };
+  std::sort(loops.begin(), loops.end(), [&](const Detected_loop& a, const Detected_loop& b) {
+    return smallest_id(a) < smallest_id(b);
   });
 }
 

@@ -4,13 +4,15 @@
 #define HOLES3D_SRC_CORE_BOUNDARY_POINTS_H
 
 #include <holes3d/core/detection.h>
+#include <holes3d/core/spatial_order.h>
 
 #include <vector>
 
 namespace holes3d::internal {
 
-/// Orders the loops by the smallest vertex of their reported boundary.
-void order_loops(std::vector<Detected_loop>& loops);
+/// Orders the loops by the smallest vertex of their reported boundary, in the caller's ids when
+/// the points run in `order`.
+void order_loops(std::vector<Detected_loop>& loops, const Spatial_order* order = nullptr);
 
 /// Per point, the index of the first loop whose reported boundary holds it, or -1.
 std::vector<std::int32_t> loop_of_each_point(const std::vector<Detected_loop>& loops,

@@ -6,6 +6,7 @@
 #include <holes3d/core/detection.h>
 
 #include <holes3d/core/spacing.h>
+#include <holes3d/core/spatial_order.h>
 
 #include "boundary_loops.h"
 #include "boundary_points.h"
@@ -17,6 +18,9 @@
 #include "topological_holes.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -47,14 +51,28 @@ void record_scale(Detection& detection, const Neighborhood& neighborhood,
   detection.diagnostics.sampling_irregularity = sampling_irregularity(points, neighborhood.graph);
 }
 
-/// A detection of `points` with its options, once they and the normals are known to be usable.
+/// A detection of `points` with its options, once they and the normals are known to be usable;
+/// errors name the caller's point ids when the points run in `order`.
 Detection checked_start(const Point_coordinates& points, const Detection_options& options,
-                        const Normal_vectors* normals)
+                        const Normal_vectors* normals, const Spatial_order* order)
 {
   check_detection_options(options, "detect_holes");
   if (normals && normals->size() != points.size())
     throw std::invalid_argument("detect_holes: " + std::to_string(normals->size()) +
                                 " normals for " + std::to_string(points.size()) + " points");
+  if (order && order->size() != points.size())
+    throw std::invalid_argument("detect_holes: an order of " + std::to_string(order->size()) +
+                                " points for " + std::to_string(points.size()) + " points");
+  if (normals)
+    for (std::size_t p = 0; p < normals->size(); ++p) {
+      const std::array<double, 3>& n = (*normals)[p];
+      const double length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      if (!(length2 > 0) || !std::isfinite(length2))
+        throw std::invalid_argument(
+            "detect_holes: the normal of point " +
+            std::to_string(order ? order->original(static_cast<Point_id>(p)) : p) +
+            " is zero or not finite");
+    }
   Detection detection;
   detection.options = options;
   detection.user_normals = normals != nullptr;
@@ -87,13 +105,37 @@ std::vector<std::uint8_t> linkable_points(const Detection& detection,
       .is_candidate;
 }
 
-/// The pipeline on `points`, from their scale pass when one is given (else it runs first).
+/// The detection of points run in `order`, renamed to the caller's ids.
+void restore_caller_ids(Detection& detection, const Spatial_order& order)
+{
+  for (Detected_loop& loop : detection.loops)
+    for (std::optional<Loop_boundary>* boundary : {&loop.minimal, &loop.constricted, &loop.search})
+      if (*boundary)
+        order.rename((*boundary)->vertices);
+  for (std::vector<Point_id>& chain : detection.open_chains)
+    order.rename(chain);
+  Point_results& per_point = detection.per_point;
+  per_point.normals = order.restore(per_point.normals);
+  for (Boundary_criteria& criteria : per_point.criteria)
+    for (Point_id& vertex : criteria.max_angle_vertices)
+      vertex = order.original(vertex);
+  per_point.criteria = order.restore(per_point.criteria);
+  per_point.candidates.is_candidate = order.restore(per_point.candidates.is_candidate);
+  for (std::vector<Point_id>* ascending : {&per_point.candidates.ids, &per_point.boundary_points}) {
+    order.rename(*ascending);
+    std::sort(ascending->begin(), ascending->end());
+  }
+  per_point.loop_of_point = order.restore(per_point.loop_of_point);
+}
+
+/// The pipeline on `points`, from their scale pass when one is given (else it runs first);
+/// when the points are the caller's arranged in `order`, the result is in the caller's ids.
 Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
                  const Detection_options& options, const Normal_vectors* normals,
-                 Execution execution, const Progress_callback& progress)
+                 Execution execution, const Progress_callback& progress, const Spatial_order* order)
 {
   // Each stage: announced (and maybe cancelled), run, its results stored.
-  Detection detection = checked_start(points, options, normals);
+  Detection detection = checked_start(points, options, normals, order);
   Detection_diagnostics& diagnostics = detection.diagnostics;
   Point_results& per_point = detection.per_point;
   Stage_clock clock(diagnostics.seconds, progress);
@@ -161,7 +203,7 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
   judge.judge_sole_borders(detection.loops);
   internal::classify_loops(detection.loops, points, per_point.normals, per_point.candidates,
                            options, judge);
-  internal::order_loops(detection.loops);
+  internal::order_loops(detection.loops, order);
   per_point.loop_of_point = internal::loop_of_each_point(detection.loops, points.size());
   per_point.boundary_points = internal::reported_boundary_points(
       detection.loops, detection.open_chains, points, neighborhood.graph, per_point.candidates,
@@ -169,6 +211,8 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
   diagnostics.warnings =
       internal::detection_warnings(detection, points, neighborhood.graph, broken_chains);
   clock.stop();
+  if (order)
+    restore_caller_ids(detection, *order);
   return detection;
 }
 
@@ -179,14 +223,21 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
                                       const Normal_vectors* normals, Execution execution,
                                       const Progress_callback& progress)
 {
-  return detect(points, nullptr, options, normals, execution, progress);
+  checked_start(points, options, normals, nullptr); // bad input named in the caller's ids
+  const Spatial_order order(points);
+  const Point_coordinates arranged = order.arrange(points);
+  std::optional<Normal_vectors> arranged_normals;
+  if (normals)
+    arranged_normals = order.arrange(*normals);
+  return detect(arranged, nullptr, options, arranged_normals ? &*arranged_normals : nullptr,
+                execution, progress, &order);
 }
 
 Detection detect_holes_in_coordinates(Nearest_neighbors&& nearest, const Detection_options& options,
                                       const Normal_vectors* normals, Execution execution,
-                                      const Progress_callback& progress)
+                                      const Progress_callback& progress, const Spatial_order* order)
 {
-  return detect(nearest.points(), &nearest, options, normals, execution, progress);
+  return detect(nearest.points(), &nearest, options, normals, execution, progress, order);
 }
 
 } // namespace holes3d

@@ -10,6 +10,7 @@
 #include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/normals.h>
+#include <holes3d/core/spatial_order.h>
 #include <holes3d/core/stage_clock.h>
 #include <holes3d/core/types.h>
 
@@ -125,7 +126,9 @@ std::size_t count_holes(const Detection& detection);
 
 /// Runs the pipeline (ALGORITHMS.md sections 0-7). `normals`, when given (one per point, any
 /// non-zero length), are used instead of estimated ones. `progress` is called as each stage
-/// starts; when it returns false the run stops there and the result is `interrupted`.
+/// starts; when it returns false the run stops there and the result is `interrupted`. The
+/// stages run on the points in their Hilbert order (Spatial_order); the result names the
+/// caller's ids.
 /// \throws std::invalid_argument for bad options or inputs (fewer than 2 points, a normal that
 ///         is zero or not finite, the wrong number of normals).
 Detection detect_holes_in_coordinates(const Point_coordinates& points,
@@ -135,12 +138,15 @@ Detection detect_holes_in_coordinates(const Point_coordinates& points,
                                       const Progress_callback& progress = {});
 
 /// The same from the scale pass of the points (nearest.points()), found for
-/// options.neighborhood.k: its tree and searches make the graph (and are used up).
+/// options.neighborhood.k: its tree and searches make the graph (and are used up). The points
+/// run in the order given; when they are the caller's arranged in `order`
+/// (Spatial_order::arrange, the normals too), the result is in the caller's ids.
 Detection detect_holes_in_coordinates(Nearest_neighbors&& nearest,
                                       const Detection_options& options = {},
                                       const Normal_vectors* normals = nullptr,
                                       Execution execution = Execution::sequential,
-                                      const Progress_callback& progress = {});
+                                      const Progress_callback& progress = {},
+                                      const Spatial_order* order = nullptr);
 
 } // namespace holes3d
 
