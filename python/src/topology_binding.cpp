@@ -8,9 +8,11 @@
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
+#include <holes3d/core/spatial_order.h>
 
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <optional>
@@ -35,12 +37,17 @@ struct Betti_numbers
 };
 
 /// Empty when cancelled.
-std::optional<Betti_numbers> compute(const Point_coordinates& points,
+std::optional<Betti_numbers> compute(const Point_coordinates& caller_points,
                                      const Neighborhood_options& options, Execution execution,
                                      const Progress_callback& progress)
 {
   Betti_numbers result;
   Stage_clock clock(result.seconds, progress);
+  // As the command line: the stages run on the points in Hilbert order.
+  if (!clock.start("order", 0))
+    return std::nullopt;
+  const Spatial_order order(caller_points);
+  const Point_coordinates points = order.arrange(caller_points);
   if (!clock.start("neighborhood", 0))
     return std::nullopt;
   const Neighborhood neighborhood = build_neighborhood(points, options, execution);
@@ -58,8 +65,11 @@ std::optional<Betti_numbers> compute(const Point_coordinates& points,
   result.triangles = persistence.number_of_triangles;
   result.betti_0 = persistence.betti_0;
   result.betti_1 = persistence.betti_1;
-  for (Edge_id e : persistence.essential_edges)
-    result.essential_edges.push_back({complex.edges()[e].u, complex.edges()[e].v});
+  for (Edge_id e : persistence.essential_edges) {
+    const Point_id u = order.original(complex.edges()[e].u);
+    const Point_id v = order.original(complex.edges()[e].v);
+    result.essential_edges.push_back({std::min(u, v), std::max(u, v)});
+  }
   return result;
 }
 

@@ -104,7 +104,7 @@ def test_betti_gives_the_command_lines_numbers(cli, name):
         summary["graph_edges"], summary["edges"], summary["triangles"])
     assert betti.essential_edges.tolist() == summary["essential_edges"]
     assert betti.essential_edges.shape == (betti.betti_1, 2)
-    assert list(betti.seconds) == ["neighborhood", "rips", "persistence", "total"]
+    assert list(betti.seconds) == ["order", "neighborhood", "rips", "persistence", "total"]
 
 
 def test_betti_of_the_plane_with_three_holes(plane):

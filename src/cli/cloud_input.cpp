@@ -12,8 +12,6 @@
 #include <array>
 #include <cmath>
 #include <iostream>
-#include <optional>
-#include <utility>
 
 namespace holes3d::cli {
 
@@ -107,22 +105,23 @@ Nearest_neighbors checked_nearest_neighbors(const Point_coordinates& points,
   return nearest;
 }
 
-Detection checked_detection(const Point_coordinates& points, const Normal_vectors* normals,
+Detection checked_detection(Point_coordinates& points, Normal_vectors* normals,
                             const std::string& path, const Detection_options& options,
                             Execution execution, Stage_clock& clock,
                             const Progress_callback& progress)
 {
   clock.start("order", 0);
   const Spatial_order order(points);
-  const Point_coordinates arranged = order.arrange(points);
-  std::optional<Normal_vectors> arranged_normals;
+  points = order.arrange(points);
   if (normals)
-    arranged_normals = order.arrange(*normals);
-  Nearest_neighbors nearest =
-      checked_nearest_neighbors(arranged, path, options.neighborhood, execution, clock);
-  return detect_holes_in_coordinates(std::move(nearest), options,
-                                     arranged_normals ? &*arranged_normals : nullptr, execution,
-                                     progress, &order);
+    *normals = order.arrange(*normals);
+  Detection detection = detect_holes_in_coordinates(
+      checked_nearest_neighbors(points, path, options.neighborhood, execution, clock), options,
+      normals, execution, progress, &order);
+  points = order.restore(points);
+  if (normals)
+    *normals = order.restore(*normals);
+  return detection;
 }
 
 } // namespace holes3d::cli

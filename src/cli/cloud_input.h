@@ -39,9 +39,10 @@ Nearest_neighbors checked_nearest_neighbors(const Point_coordinates& points,
 
 /// detect_holes_in_coordinates on `points` (and `normals`) arranged in their Hilbert order
 /// (Spatial_order, timed as stage "order"), from checked_nearest_neighbors' pass; the result
-/// names the cloud's ids.
+/// names the cloud's ids. The points and normals are arranged in place for the run (one copy of
+/// the cloud is held) and given back in the cloud's order at its end.
 /// \throws as checked_nearest_neighbors and detect_holes_in_coordinates.
-Detection checked_detection(const Point_coordinates& points, const Normal_vectors* normals,
+Detection checked_detection(Point_coordinates& points, Normal_vectors* normals,
                             const std::string& path, const Detection_options& options,
                             Execution execution, Stage_clock& clock,
                             const Progress_callback& progress = {});

@@ -41,7 +41,7 @@ void evaluate_ground_truth_file(const Evaluate_options& options)
 
 void evaluate_reference_mesh(const Evaluate_options& options)
 {
-  const Reference_scene scene = read_reference_scene(options.reference, options.samples);
+  Reference_scene scene = read_reference_scene(options.reference, options.samples);
   Stage_seconds untimed;
   Stage_clock clock(untimed);
   const Detection detection = checked_detection(scene.points, nullptr, options.reference,

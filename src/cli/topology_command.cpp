@@ -9,8 +9,10 @@
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
+#include <holes3d/core/spatial_order.h>
 #include <holes3d/core/topological_boundary.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <iostream>
@@ -93,9 +95,9 @@ std::string summary_json(const Run_record& record, const Topology_summary& summa
 }
 
 /// The cycles file: "unknown i1 i2 ..." per minimal 1-cycle of a hole (the class is not
-/// decided at this stage).
+/// decided at this stage), in the file's ids.
 std::string cycles_text(const std::vector<Topological_boundary>& boundaries,
-                        Topology_summary& summary)
+                        const Spatial_order& order, Topology_summary& summary)
 {
   std::string text;
   summary.cycles_written = 0;
@@ -106,7 +108,7 @@ std::string cycles_text(const std::vector<Topological_boundary>& boundaries,
     }
     text += "unknown";
     for (Point_id p : boundary.minimal)
-      text += " " + std::to_string(p);
+      text += " " + std::to_string(order.original(p));
     text += "\n";
     ++*summary.cycles_written;
   }
@@ -123,7 +125,7 @@ CLI::App* add_betti_command(CLI::App& app, Topology_arguments& arguments)
   add_cloud_options(*betti, arguments.cloud);
   betti->footer("JSON keys: command cloud points spacing radius k graph_edges edges triangles "
                 "betti_0 betti_1\nessential_edges ([[u,v],...], 0-based point ids) seconds "
-                "{read estimate neighborhood rips persistence total}.");
+                "{read order nearest estimate neighborhood rips persistence total}.");
   return betti;
 }
 
@@ -162,8 +164,12 @@ void run_topology_command(const Topology_arguments& arguments, bool write_cycles
       out.emplace(arguments.out);
 
     clock.start("read", 0);
-    const Point_coordinates points = read_cloud(options.cloud);
+    Point_coordinates points = read_cloud(options.cloud);
     record.points = points.size();
+    // The stages run on the points in Hilbert order (as detect's); ids printed are the file's.
+    clock.start("order", 0);
+    const Spatial_order order(points);
+    points = order.arrange(points);
     Nearest_neighbors nearest =
         checked_nearest_neighbors(points, options.cloud, options.neighborhood, execution, clock);
     clock.start("neighborhood", 0.05);
@@ -180,12 +186,15 @@ void run_topology_command(const Topology_arguments& arguments, bool write_cycles
     summary.triangles = persistence.number_of_triangles;
     summary.betti_0 = persistence.betti_0;
     summary.betti_1 = persistence.betti_1;
-    for (Edge_id e : persistence.essential_edges)
-      summary.essential_edges.push_back({complex.edges()[e].u, complex.edges()[e].v});
+    for (Edge_id e : persistence.essential_edges) {
+      const Point_id u = order.original(complex.edges()[e].u);
+      const Point_id v = order.original(complex.edges()[e].v);
+      summary.essential_edges.push_back({std::min(u, v), std::max(u, v)});
+    }
     if (write_cycles) {
       clock.start("boundaries", 0.8);
       out->commit(cycles_text(
-          extract_topological_boundaries(points, complex, persistence, execution), summary));
+          extract_topological_boundaries(points, complex, persistence, execution), order, summary));
     }
     clock.stop();
     record.seconds.emplace_back("total", clock.elapsed());
