@@ -10,6 +10,7 @@
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
+#include <holes3d/core/spatial_order.h>
 
 #include "benchmark_support.h"
 #include "support/clouds.h"
@@ -51,20 +52,25 @@ int run_holes3d(const holes3d::Point_coordinates& points, holes3d::Execution exe
 {
   reset_peak_memory();
   const auto start = Clock::now();
-  const holes3d::Neighborhood nb = holes3d::build_neighborhood(points, {}, execution);
-  const double t_neighborhood = seconds_since(start);
+  // As `holes3d betti`: the stages run on the points in Hilbert order.
+  const holes3d::Point_coordinates arranged = holes3d::Spatial_order(points).arrange(points);
+  const double t_order = seconds_since(start);
   auto t = Clock::now();
+  const holes3d::Neighborhood nb = holes3d::build_neighborhood(arranged, {}, execution);
+  const double t_neighborhood = seconds_since(t);
+  t = Clock::now();
   const holes3d::Rips_complex_2 rips =
-      holes3d::build_rips_complex_2(points, nb.graph, nb.scale.epsilon, execution);
+      holes3d::build_rips_complex_2(arranged, nb.graph, nb.scale.epsilon, execution);
   const double t_rips = seconds_since(t);
   t = Clock::now();
   const holes3d::Persistence pers =
       holes3d::compute_persistence(rips, holes3d::Reduction::optimised, execution);
   const double t_persistence = seconds_since(t);
   std::printf("tool=holes3d points=%zu radius=%.6g edges=%zu triangles=%zu beta0=%zu beta1=%zu "
-              "neighborhood_s=%.3f rips_s=%.3f persistence_s=%.3f total_s=%.3f peak_mb=%.0f\n",
+              "order_s=%.3f neighborhood_s=%.3f rips_s=%.3f persistence_s=%.3f total_s=%.3f "
+              "peak_mb=%.0f\n",
               points.size(), nb.scale.epsilon, rips.number_of_edges(), pers.number_of_triangles,
-              pers.betti_0, pers.betti_1, t_neighborhood, t_rips, t_persistence,
+              pers.betti_0, pers.betti_1, t_order, t_neighborhood, t_rips, t_persistence,
               seconds_since(start), peak_memory_mb());
   return 0;
 }

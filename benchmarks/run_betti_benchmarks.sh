@@ -7,7 +7,7 @@ shift
 [ $# -gt 0 ] && sizes=("$@") || sizes=(20000 200000 1000000)
 bin=$build/benchmarks/betti_benchmark
 field() { sed -n "s/.*$1=\([^ ]*\).*/\1/p" <<<"$2"; }
-echo "| points | holes3d total s (neighbourhood / Rips / persistence) | holes3d peak MB | GUDHI s | GUDHI MB | GUDHI+collapse s | GUDHI+collapse MB | speed-up vs collapse | beta0, beta1 |"
+echo "| points | holes3d total s (order / neighbourhood / Rips / persistence) | holes3d peak MB | GUDHI s | GUDHI MB | GUDHI+collapse s | GUDHI+collapse MB | speed-up vs collapse | beta0, beta1 |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for n in "${sizes[@]}"; do
   ours=$("$bin" --points "$n" --tool holes3d)
@@ -16,8 +16,8 @@ for n in "${sizes[@]}"; do
   t=$(field total_s "$ours")
   tc=$(field total_s "$col")
   ratio=$(awk -v a="$tc" -v b="$t" 'BEGIN { if (a != "" && b > 0) printf "%.1fx", a / b; else print "n/a" }')
-  printf "| %s | %s (%s / %s / %s) | %s | %s | %s | %s | %s | %s | %s, %s (GUDHI %s, %s) |\n" \
-    "$(field points "$ours")" "$t" "$(field neighborhood_s "$ours")" "$(field rips_s "$ours")" \
+  printf "| %s | %s (%s / %s / %s / %s) | %s | %s | %s | %s | %s | %s | %s, %s (GUDHI %s, %s) |\n" \
+    "$(field points "$ours")" "$t" "$(field order_s "$ours")" "$(field neighborhood_s "$ours")" "$(field rips_s "$ours")" \
     "$(field persistence_s "$ours")" "$(field peak_mb "$ours")" \
     "$(field total_s "$plain")" "$(field peak_mb "$plain")" "$tc" "$(field peak_mb "$col")" "$ratio" \
     "$(field beta0 "$ours")" "$(field beta1 "$ours")" "$(field beta0 "$col")" "$(field beta1 "$col")"
