@@ -3,6 +3,8 @@
 #include <holes3d/core/loop_metrics.h>
 #include <holes3d/core/neighborhood_graph.h>
 
+#include <holes3d/internal/surface_patch.h>
+
 #include "../src/core/loop_judgement.h"
 #include "support/clouds.h"
 
@@ -13,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -341,4 +344,48 @@ TEST_CASE("Loop_judge: a batch measures each loop as measuring it alone does", "
       CHECK(batch[2].metrics.interior_points > 0);
       CHECK(batch[1].vertices.size() == m);
     }
+}
+
+TEST_CASE("find_gaps_at: the gaps of find_gaps whose rim holds the first site", "[loops]")
+{
+  using internal::Gap;
+  using internal::Point_2;
+  // Jittered grids with holes of several sizes; every site in turn is put first.
+  const auto key = [](const Gap& gap) {
+    return std::make_tuple(gap.rim, gap.radius, gap.centre.x(), gap.centre.y());
+  };
+  std::size_t compared = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    test::Random random(seed);
+    std::vector<Point_2> sites;
+    for (int i = 0; i < 14; ++i)
+      for (int j = 0; j < 14; ++j) {
+        const double x = i + 0.3 * random.uniform(-1, 1), y = j + 0.3 * random.uniform(-1, 1);
+        if (std::hypot(x - 4, y - 5) > 1.6 && std::hypot(x - 9, y - 8) > 2.4 &&
+            random.uniform() > 0.05)
+          sites.emplace_back(x, y);
+      }
+    const internal::Polygon_2 square(
+        {Point_2(0, 0), Point_2(13, 0), Point_2(13, 13), Point_2(0, 13)});
+    for (std::size_t first = 0; first < sites.size(); first += 7) {
+      std::vector<Point_2> ordered = sites;
+      std::swap(ordered[0], ordered[first]);
+      std::vector<Point_id> ids(ordered.size());
+      for (std::size_t i = 0; i < ids.size(); ++i)
+        ids[i] = static_cast<Point_id>(ids.size() - 1 - i); // distinct, not ascending
+      std::vector<std::tuple<std::vector<Point_id>, double, double, double>> expected, got;
+      for (const Gap& gap : internal::find_gaps(ordered, ids, square, 0.6, 1.2))
+        if (std::binary_search(gap.rim.begin(), gap.rim.end(), ids[0]))
+          expected.push_back(key(gap));
+      for (const Gap& gap : internal::find_gaps_at(ordered, ids, square, 0.6, 1.2))
+        got.push_back(key(gap));
+      std::sort(expected.begin(), expected.end());
+      std::sort(got.begin(), got.end());
+      CAPTURE(seed, first);
+      CHECK(got == expected);
+      compared += !expected.empty();
+    }
+  }
+  // Enough sites on a rim to mean something.
+  CHECK(compared >= 10);
 }

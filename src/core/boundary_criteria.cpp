@@ -122,9 +122,11 @@ public:
     // Angle criterion.
     std::vector<Directed_neighbor> directed;
     directed.reserve(neighbors.size());
+    // Compared squared: std::hypot took 2 % of a 1M-point detect.
+    const double no_direction = direction_tolerance * r;
     for (std::size_t i = 0; i < neighbors.size(); ++i) {
       const double x = dot(offsets[i], frame.u), y = dot(offsets[i], frame.v);
-      if (std::hypot(x, y) <= direction_tolerance * r)
+      if (x * x + y * y <= no_direction * no_direction)
         continue;
       double angle = std::atan2(y, x);
       if (angle < 0)

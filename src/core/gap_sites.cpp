@@ -85,7 +85,7 @@ Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& comp
       const double r = radius[p];
       // Without a tangent plane no direction is blocked: a site at the point itself.
       if (!usable(normals[p])) {
-        found[b].push_back(Gap_site{id, points[p]});
+        found[b].push_back(Gap_site{id, points[p], points[p]});
         continue;
       }
       const Tangent_frame plane = make_tangent_frame(normals[p]);
@@ -101,7 +101,7 @@ Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& comp
       std::sort(near.begin(), near.end());
       near.erase(std::unique(near.begin(), near.end()), near.end());
       for (double theta : free_directions(points, near, plane, id, r)) {
-        Gap_site site{id, points[p]};
+        Gap_site site{id, points[p], points[p]};
         if (!std::isnan(theta))
           for (std::size_t a = 0; a < 3; ++a)
             site.centre[a] += r * (std::cos(theta) * plane.u[a] + std::sin(theta) * plane.v[a]);
@@ -141,9 +141,8 @@ bool borders_only_narrow_gaps(const Point_coordinates& points, const Rips_comple
   const Projected_points patch = grow_patch(
       points, {site.point}, frame, square, [&complex](Point_id p) { return complex.neighbors(p); },
       marks, [&](Point_id q) { return squared_distance(points[q], site.centre) <= reach * reach; });
-  for (const Gap& gap : find_gaps(patch.positions, patch.ids, square, epsilon / 2, epsilon)) {
-    if (!std::binary_search(gap.rim.begin(), gap.rim.end(), site.point))
-      continue;
+  // The patch grows from the site's point: it is the first of patch.ids.
+  for (const Gap& gap : find_gaps_at(patch.positions, patch.ids, square, epsilon / 2, epsilon)) {
     for (Point_id q : gap.rim)
       if (squared_distance(points[q], site.centre) > whole * whole)
         return false;

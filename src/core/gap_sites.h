@@ -26,6 +26,9 @@ struct Gap_site
 {
   Point_id point;
   std::array<double, 3> centre;
+  /// The point's coordinates: the screen of every class tests them, and a copy beside the
+  /// centre saves a cache miss per test.
+  std::array<double, 3> position;
 };
 
 class Gap_sites

@@ -740,7 +740,7 @@ Class_screen screen_class(const Point_coordinates& points, const Normal_vectors&
   // grow theirs).
   sites.for_each_in_box(low, high, [&](std::size_t s) {
     if (polygon.contains(frame.project(sites[s].centre)) &&
-        polygon.contains(frame.project(points[sites[s].point])))
+        polygon.contains(frame.project(sites[s].position)))
       screen.sites.push_back(static_cast<std::uint32_t>(s));
   });
   std::sort(screen.sites.begin(), screen.sites.end());

@@ -114,7 +114,7 @@ public:
       std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
       for (std::size_t i = 0; i < m; ++i) {
         const Point_2& a = vertices_[i];
-        const Point_2& b = vertices_[(i + 1) % m];
+        const Point_2& b = vertices_[i + 1 == m ? 0 : i + 1];
         const std::size_t first = slab(std::min(a.y(), b.y()));
         const std::size_t last = slab(std::max(a.y(), b.y()));
         for (std::size_t s = first; s <= last; ++s) {
@@ -180,7 +180,7 @@ private:
     const std::size_t m = vertices_.size();
     for (std::size_t k = offsets_[s]; k < offsets_[s + 1]; ++k) {
       const std::size_t i = edges_[k];
-      f(vertices_[i], vertices_[(i + 1) % m]);
+      f(vertices_[i], vertices_[i + 1 == m ? 0 : i + 1]); // no division: queries are hot
     }
   }
 

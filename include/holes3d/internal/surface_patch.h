@@ -144,6 +144,13 @@ struct Gap
 std::vector<Gap> find_gaps(const std::vector<Point_2>& sites, const std::vector<Point_id>& ids,
                            const Polygon_2& polygon, double min_radius, double join_length);
 
+/// The gaps of find_gaps whose rim holds ids[0], each with the same rim and radius (its centre:
+/// the widest circle's, ties by the larger position), in no set order: only the circles of
+/// those gaps and their neighbours are computed (the narrow test of a gap site asks for no
+/// other gap of its patch).
+std::vector<Gap> find_gaps_at(const std::vector<Point_2>& sites, const std::vector<Point_id>& ids,
+                              const Polygon_2& polygon, double min_radius, double join_length);
+
 } // namespace holes3d::internal
 
 #endif // HOLES3D_INTERNAL_SURFACE_PATCH_H
