@@ -23,6 +23,7 @@ public:
   /// \throws std::invalid_argument for more points than 32-bit ids name.
   explicit Spatial_order(const Point_coordinates& points);
 
+  /// The number of points.
   std::size_t size() const { return original_.size(); }
   /// The caller's id of the point at `position`.
   Point_id original(Point_id position) const { return original_[position]; }
