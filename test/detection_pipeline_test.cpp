@@ -551,6 +551,10 @@ TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options
   }
   const Normal_vectors fewer(points.size() - 1, {0, 0, 1});
   CHECK_THROWS_AS(detect_holes_in_coordinates(points, {}, &fewer), std::invalid_argument);
+  Point_coordinates not_finite = points;
+  not_finite[12][1] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(detect_holes_in_coordinates(not_finite),
+                    "Spatial_order: point 12 has a coordinate that is NaN or infinite");
   // The error names the caller's point, not its place in the order the stages run in.
   Normal_vectors one_zero(points.size(), {0, 0, 1});
   one_zero[37] = {0, 0, 0};

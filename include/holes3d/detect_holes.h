@@ -94,8 +94,8 @@ namespace holes3d {
 /// plane in it.
 /// \returns the loops (holes and outer borders), per-point results and diagnostics, with the
 ///          options used (the radius and k the data gave).
-/// \throws std::invalid_argument for fewer than 2 points, invalid options or parameters, or a
-///         user normal that is zero or not finite.
+/// \throws std::invalid_argument for fewer than 2 points, a coordinate that is not finite,
+///         invalid options or parameters, or a user normal that is zero or not finite.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Detection detect_holes(const PointRange& points, const Detection_options& options,

@@ -6,9 +6,11 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 namespace holes3d {
@@ -17,6 +19,12 @@ Spatial_order::Spatial_order(const Point_coordinates& points)
 {
   if (points.size() > std::size_t(std::numeric_limits<Point_id>::max()))
     throw std::invalid_argument("Spatial_order: too many points for 32-bit ids");
+  // Sorting by position needs an order among the positions: NaN has none.
+  for (std::size_t p = 0; p < points.size(); ++p)
+    for (double c : points[p])
+      if (!std::isfinite(c))
+        throw std::invalid_argument("Spatial_order: point " + std::to_string(p) +
+                                    " has a coordinate that is NaN or infinite");
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Point_3 = Kernel::Point_3;
   using Point_map = CGAL::Pointer_property_map<Point_3>::const_type;

@@ -129,8 +129,8 @@ std::size_t count_holes(const Detection& detection);
 /// starts; when it returns false the run stops there and the result is `interrupted`. The
 /// stages run on the points in their Hilbert order (Spatial_order); the result names the
 /// caller's ids.
-/// \throws std::invalid_argument for bad options or inputs (fewer than 2 points, a normal that
-///         is zero or not finite, the wrong number of normals).
+/// \throws std::invalid_argument for bad options or inputs (fewer than 2 points, a coordinate
+///         or a normal that is not finite, a zero normal, the wrong number of normals).
 Detection detect_holes_in_coordinates(const Point_coordinates& points,
                                       const Detection_options& options = {},
                                       const Normal_vectors* normals = nullptr,

@@ -20,7 +20,8 @@ class Spatial_order
 public:
   /// The points along a Hilbert curve (CGAL::hilbert_sort, middle policy), the same for any
   /// order of the same points (coincident points by their ids).
-  /// \throws std::invalid_argument for more points than 32-bit ids name.
+  /// \throws std::invalid_argument for a coordinate that is NaN or infinite, or more points
+  ///         than 32-bit ids name.
   explicit Spatial_order(const Point_coordinates& points);
 
   /// The number of points.
