@@ -7,7 +7,6 @@
 
 #include <holes3d/core/types.h>
 
-#include <algorithm>
 #include <cstddef>
 #include <vector>
 
