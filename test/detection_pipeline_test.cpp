@@ -155,8 +155,8 @@ void check_bookkeeping(const Detection& detection, const Point_coordinates& poin
 {
   const std::size_t n = points.size();
   // The boundary points, ascending (header): the vertices of each reported boundary (rimless
-  // holes excepted) and of its hole's search loop, and the boundary points within 2 spacings
-  // of such a vertex.
+  // holes excepted), of its hole's search loop and of the open chains, and the boundary points
+  // within rim_band_factor spacings of such a vertex.
   std::set<Point_id> on_loops;
   for (const Detected_loop& hole : detection.loops) {
     if (!hole.rimless)
@@ -164,7 +164,10 @@ void check_bookkeeping(const Detection& detection, const Point_coordinates& poin
     if (hole.search)
       on_loops.insert(hole.search->vertices.begin(), hole.search->vertices.end());
   }
-  const double reach = 2 * detection.diagnostics.scale.average_spacing;
+  for (const std::vector<Point_id>& chain : detection.open_chains)
+    on_loops.insert(chain.begin(), chain.end());
+  const double reach =
+      detection.options.rim_band_factor * detection.diagnostics.scale.average_spacing;
   std::vector<Point_id> expected;
   for (Point_id q = 0; q < n; ++q)
     if (on_loops.count(q) || (detection.per_point.candidates.is_candidate[q] &&
@@ -269,6 +272,27 @@ TEST_CASE("detect_holes_in_coordinates: combined and feature find every hole and
         CHECK_FALSE(hole.minimal.has_value());
       }
     }
+  }
+}
+
+TEST_CASE("detect_holes_in_coordinates: the rim band is the candidates within rim_band_factor "
+          "spacings of a loop",
+          "[loops]")
+{
+  // Strongly jittered: rims two or three points wide, candidates beside the loops.
+  const Point_coordinates points = test::plane_with_holes(side, spacing, true_holes(), 7, 0.5);
+  std::vector<Point_id> narrower;
+  for (double factor : {0.0, 1.0, 1.75, 3.0}) {
+    CAPTURE(factor);
+    Detection_options options;
+    options.rim_band_factor = factor;
+    const Detection detection = detect_holes_in_coordinates(points, options);
+    check_bookkeeping(detection, points);
+    const std::vector<Point_id>& band = detection.per_point.boundary_points;
+    // A wider band holds every point of a narrower one, and more.
+    CHECK(std::includes(band.begin(), band.end(), narrower.begin(), narrower.end()));
+    CHECK(band.size() > narrower.size());
+    narrower = band;
   }
 }
 
@@ -549,6 +573,10 @@ TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options
     link.structured_link_threshold = bad;
     CHECK_THROWS_AS(detect_holes_in_coordinates(points, link), std::invalid_argument);
   }
+  Detection_options band;
+  band.rim_band_factor = -1;
+  CHECK_THROWS_WITH(detect_holes_in_coordinates(points, band),
+                    "detect_holes: rim_band_factor must be finite and >= 0, got -1.000000");
   const Normal_vectors fewer(points.size() - 1, {0, 0, 1});
   CHECK_THROWS_AS(detect_holes_in_coordinates(points, {}, &fewer), std::invalid_argument);
   Point_coordinates not_finite = points;

@@ -90,6 +90,7 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
                             const std::string& boundary, const std::string& surface_rule,
                             const std::string& hole_plane, const std::string& patch_rule,
                             const std::string& chain_rule, std::optional<double> notch_fraction,
+                            std::optional<double> rim_band_factor,
                             std::optional<double> structured_sampling_irregularity,
                             std::optional<double> structured_link_threshold,
                             std::optional<long long> threads, py::object progress)
@@ -111,6 +112,8 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
   options.chain_rule = parse_choice<Chain_rule>("chain_rule", chain_rule);
   if (notch_fraction)
     options.notch_fraction = *notch_fraction; // the core checks the range and names it
+  if (rim_band_factor)
+    options.rim_band_factor = *rim_band_factor; // the core checks it
   if (structured_sampling_irregularity)
     options.structured_sampling_irregularity = *structured_sampling_irregularity;
   if (structured_link_threshold)
@@ -172,6 +175,9 @@ Parameters
   notch_fraction  a candidate hole on a boundary-graph component more than 1 / F times its
                 size is a notch of a longer border, not a hole; 0: off (None: the
                 command line's default), in [0, 1].
+  rim_band_factor  the candidates within this many average spacings of a loop or open chain
+                are boundary points too (the rim band); 0: the vertices alone (None: the
+                command line's default).
   structured_sampling_irregularity  below this sampling irregularity every candidate at
                 structured_link_threshold linked to the reported boundary through such
                 candidates is a boundary point too; 0: off (None: the command line's
@@ -497,7 +503,7 @@ void bind_detection(py::module_& m)
         py::arg("hole_plane") = choice_name(defaults.hole_plane),
         py::arg("patch_rule") = choice_name(defaults.patch_rule),
         py::arg("chain_rule") = choice_name(defaults.chain_rule),
-        py::arg("notch_fraction") = py::none(),
+        py::arg("notch_fraction") = py::none(), py::arg("rim_band_factor") = py::none(),
         py::arg("structured_sampling_irregularity") = py::none(),
         py::arg("structured_link_threshold") = py::none(), py::arg("threads") = py::none(),
         py::arg("progress") = py::none());

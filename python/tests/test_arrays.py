@@ -106,6 +106,7 @@ def test_normals_are_checked(plane):
     (dict(patch_rule="x"), "patch_rule: must be one of facing, projection"),
     (dict(chain_rule="x"), "chain_rule: must be one of chain_cover, longest_path"),
     (dict(notch_fraction=2.0), "notch_fraction must be in \\[0, 1\\]"),
+    (dict(rim_band_factor=-1.0), "rim_band_factor must be finite and >= 0"),
     (dict(structured_link_threshold=-0.1), "structured_link_threshold must be in \\[0, 1\\]"),
     (dict(threads=0), "threads: must be at least 1, got 0"),
     (dict(progress=3), "progress: must be callable"),

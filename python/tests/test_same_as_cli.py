@@ -73,6 +73,8 @@ def test_detect_gives_the_command_lines_files(cli, tmp_path, name):
      dict(surface_rule="parallel_chain", hole_plane="boundary")),
     (["--patch-rule", "facing", "--chain-rule", "longest_path", "--notch-fraction", "0"],
      dict(patch_rule="facing", chain_rule="longest_path", notch_fraction=0.0)),
+    (["--rim-band", "0"], dict(rim_band_factor=0.0)),
+    (["--rim-band", "3"], dict(rim_band_factor=3.0)),
     (["--structured-irregularity", "0.4", "--link-threshold", "0.2"],
      dict(structured_sampling_irregularity=0.4, structured_link_threshold=0.2)),
 ])

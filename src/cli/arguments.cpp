@@ -42,6 +42,14 @@ double parse_positive_number(const std::string& option, const std::string& text)
   return value;
 }
 
+double parse_non_negative_number(const std::string& option, const std::string& text)
+{
+  const double value = parse_finite_number(option, text);
+  if (!(value >= 0))
+    throw Usage_error(option + ": must be at least 0, got " + quoted(text));
+  return value;
+}
+
 double parse_byte_count(const std::string& option, const std::string& text)
 {
   static const std::pair<char, double> units[] = {

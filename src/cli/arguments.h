@@ -28,6 +28,10 @@ double parse_finite_number(const std::string& option, const std::string& text);
 /// \throws Usage_error naming `option`.
 double parse_positive_number(const std::string& option, const std::string& text);
 
+/// A finite number >= 0: rejects negatives, NaN, infinities and trailing text.
+/// \throws Usage_error naming `option`.
+double parse_non_negative_number(const std::string& option, const std::string& text);
+
 /// An integer >= 1 (no sign, no fraction, no exponent).
 /// \throws Usage_error naming `option`.
 std::size_t parse_positive_integer(const std::string& option, const std::string& text);

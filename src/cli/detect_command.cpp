@@ -111,6 +111,13 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
                        format(defaults.notch_fraction) + ")")
       ->type_name("F");
   detect
+      ->add_option("--rim-band", arguments.rim_band,
+                   "The candidates within F average spacings of a loop or open chain are "
+                   "boundary points too (the rim band); 0: the loops' and chains' vertices alone "
+                   "(default: " +
+                       format(defaults.rim_band_factor) + ")")
+      ->type_name("F");
+  detect
       ->add_option("--structured-irregularity", arguments.structured_irregularity,
                    "Below this sampling irregularity (range scans about 0.18, uniform random "
                    "0.5) every candidate at --link-threshold linked to the reported boundary "
@@ -163,6 +170,8 @@ void run_detect_command(const Detect_arguments& arguments)
     options.chain_rule = parse_option_choice<Chain_rule>("--chain-rule", arguments.chain_rule);
   if (!arguments.notch_fraction.empty())
     options.notch_fraction = parse_fraction("--notch-fraction", arguments.notch_fraction);
+  if (!arguments.rim_band.empty())
+    options.rim_band_factor = parse_non_negative_number("--rim-band", arguments.rim_band);
   if (!arguments.structured_irregularity.empty())
     options.structured_sampling_irregularity =
         parse_fraction("--structured-irregularity", arguments.structured_irregularity);

@@ -22,6 +22,7 @@ struct Detect_arguments
   std::string hole_plane;
   std::string chain_rule;
   std::string notch_fraction;
+  std::string rim_band;
   std::string structured_irregularity;
   std::string link_threshold;
   std::string patch_rule;

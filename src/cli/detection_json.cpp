@@ -49,6 +49,7 @@ Json options_json(const Detection_options& options)
   json["chain_cover_factor"] = options.chain_cover_factor;
   json["open_chain_factor"] = options.open_chain_factor;
   json["notch_fraction"] = options.notch_fraction;
+  json["rim_band_factor"] = options.rim_band_factor;
   json["structured_sampling_irregularity"] = options.structured_sampling_irregularity;
   json["structured_link_threshold"] = options.structured_link_threshold;
   return json;

@@ -35,7 +35,7 @@ std::vector<Point_id>
 reported_boundary_points(const std::vector<Detected_loop>& loops,
                          const std::vector<std::vector<Point_id>>& open_chains,
                          const Point_coordinates& points, const Neighborhood_graph& graph,
-                         const Boundary_candidates& candidates, double spacing,
+                         const Boundary_candidates& candidates, double band_width,
                          const std::vector<std::uint8_t>& linkable, double link)
 {
   const std::size_t n = points.size();
@@ -55,7 +55,7 @@ reported_boundary_points(const std::vector<Detected_loop>& loops,
   for (std::size_t p = 0; p < n; ++p)
     if (on_loop[p])
       for (Point_id q : graph.neighbors(static_cast<Point_id>(p)))
-        if (candidates.is_candidate[q] && distance(points[p], points[q]) <= 2 * spacing)
+        if (candidates.is_candidate[q] && distance(points[p], points[q]) <= band_width)
           band[q] = 1;
   if (!linkable.empty()) {
     std::vector<Point_id> queue;

@@ -20,7 +20,7 @@ std::vector<std::int32_t> loop_of_each_point(const std::vector<Detected_loop>& l
 
 /// The reported boundary points, ascending: the vertices of the reported boundaries (rimless
 /// holes excepted: their loops run over the surface), of the search boundaries and of the open
-/// chains, and the rim band, the candidates within 2 `spacing` of such a vertex: a loop threads
+/// chains, and the rim band, the candidates within `band_width` of such a vertex: a loop threads
 /// one row of a rim that is often two points wide; farther candidates are interior noise. When
 /// `linkable` is not empty (structured sampling, whose candidates are missing data rather than
 /// chance gaps), also the points marked in it linked to those points through marked points by
@@ -29,7 +29,7 @@ std::vector<Point_id>
 reported_boundary_points(const std::vector<Detected_loop>& loops,
                          const std::vector<std::vector<Point_id>>& open_chains,
                          const Point_coordinates& points, const Neighborhood_graph& graph,
-                         const Boundary_candidates& candidates, double spacing,
+                         const Boundary_candidates& candidates, double band_width,
                          const std::vector<std::uint8_t>& linkable, double link);
 
 } // namespace holes3d::internal

@@ -48,6 +48,7 @@ void check_detection_options(const Detection_options& options, const char* funct
         std::pair{options.rimless_min_radius_factor, "rimless_min_radius_factor"},
         std::pair{options.open_chain_factor, "open_chain_factor"},
         std::pair{options.chain_cover_factor, "chain_cover_factor"},
+        std::pair{options.rim_band_factor, "rim_band_factor"},
         std::pair{options.structured_sampling_irregularity, "structured_sampling_irregularity"}})
     check(std::isfinite(value) && value >= 0, name, "finite and >= 0", value);
 }

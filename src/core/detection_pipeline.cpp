@@ -207,7 +207,7 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
   per_point.loop_of_point = internal::loop_of_each_point(detection.loops, points.size());
   per_point.boundary_points = internal::reported_boundary_points(
       detection.loops, detection.open_chains, points, neighborhood.graph, per_point.candidates,
-      spacing, linkable_points(detection, options), epsilon);
+      options.rim_band_factor * spacing, linkable_points(detection, options), epsilon);
   diagnostics.warnings =
       internal::detection_warnings(detection, points, neighborhood.graph, broken_chains);
   clock.stop();

@@ -308,7 +308,7 @@ problems += ["report.json: no " + k for k in keys if k not in report]
 option_keys = ["neighborhood", "criteria", "threshold", "graph", "method", "boundary",
                "reduction", "hole_classification", "hole_plane", "patch_rule", "outer_occupancy",
                "min_hole_radius_factor", "rimless_min_radius_factor", "chain_rule",
-               "chain_cover_factor", "open_chain_factor", "notch_fraction",
+               "chain_cover_factor", "open_chain_factor", "notch_fraction", "rim_band_factor",
                "structured_sampling_irregularity"]
 diagnostic_keys = ["scale", "sampling_irregularity", "betti_0", "betti_1", "graph_edges",
                    "boundary_graph_edges", "searches", "candidates", "boundary_points",
@@ -381,6 +381,10 @@ expect_error "detect: bad --hole-plane" "--hole-plane: must be one of sight, ope
   detect "$good" --hole-plane tilted
 expect_error "detect: bad --chain-rule" "--chain-rule: must be one of chain_cover, longest_path; got 'all'" \
   detect "$good" --chain-rule all
+expect_error "detect: --rim-band not a number" "--rim-band: 'wide' is not a number" \
+  detect "$good" --rim-band wide
+expect_error "detect: --rim-band negative" "--rim-band: must be at least 0, got '-1'" \
+  detect "$good" --rim-band -1
 expect_error "detect: --notch-fraction above 1" "--notch-fraction: must be between 0 and 1, got '2'" \
   detect "$good" --notch-fraction 2
 expect_error "detect: --link-threshold below 0" "--link-threshold: must be between 0 and 1, got '-1'" \
@@ -454,7 +458,7 @@ else
   if [ "$same" = yes ]; then pass "detect: --threads 1 writes the same files"; else fail "detect: --threads 1" "$same"; fi
 fi
 
-run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain --hole-plane boundary --chain-rule longest_path --notch-fraction 0 --structured-irregularity 0 --link-threshold 0.4
+run detect "$good" --out "$in/det/options" --method feature --boundary search --threshold 0.25 --radius 2.2 --k 8 --surface-rule parallel_chain --hole-plane boundary --chain-rule longest_path --notch-fraction 0 --rim-band 1.5 --structured-irregularity 0 --link-threshold 0.4
 if [ "$rc" -ne 0 ]; then
   fail "detect: options" "exit code $rc: $(head -c 600 "$tmp/err")"
 else
@@ -468,13 +472,14 @@ got = {"method": o["method"], "boundary": o["boundary"], "threshold": o["thresho
        "betti_1": d["diagnostics"]["betti_1"],
        "surface_rule": o["hole_classification"]["surface_rule"], "hole_plane": o["hole_plane"],
        "chain_rule": o["chain_rule"], "notch_fraction": o["notch_fraction"],
+       "rim_band_factor": o["rim_band_factor"],
        "structured_sampling_irregularity": o["structured_sampling_irregularity"],
        "structured_link_threshold": o["structured_link_threshold"],
        "warnings": isinstance(d["diagnostics"]["warnings"], list)}
 want = {"method": "feature", "boundary": "search", "threshold": 0.25, "radius": 2.2, "k": 8,
         "default_radius": False, "betti_0": None, "betti_1": None,
         "surface_rule": "parallel_chain", "hole_plane": "boundary", "chain_rule": "longest_path",
-        "notch_fraction": 0, "structured_sampling_irregularity": 0,
+        "notch_fraction": 0, "rim_band_factor": 1.5, "structured_sampling_irregularity": 0,
         "structured_link_threshold": 0.4, "warnings": True}
 bad = {k: got[k] for k, v in want.items() if got[k] != v}
 bad.update({"chosen": h["chosen"] for h in d["loops"] if h["chosen"] != "search"})

@@ -68,7 +68,7 @@ struct Point_results
   Boundary_candidates candidates;
   /// The reported boundary points, ascending: every vertex of a reported boundary (rimless
   /// holes excepted), of its loop's search boundary and of the open chains, and the rim band
-  /// (candidates within 2 spacings of such a vertex).
+  /// (candidates within Detection_options::rim_band_factor spacings of such a vertex).
   std::vector<Point_id> boundary_points;
   /// The index in Detection::loops of the loop a point is on (its reported boundary), or -1.
   std::vector<std::int32_t> loop_of_point;

@@ -134,6 +134,11 @@ struct Detection_options
   /// notch_fraction times its vertices is a notch of a longer border (is_border_notch): no
   /// hole, its vertices are boundary points. 0: off (before issue 12).
   double notch_fraction = 0.1;
+  /// The rim band: the candidates within this factor x the average spacing of a loop or open
+  /// chain vertex are boundary points too (a loop threads one row of a rim that is often two
+  /// points wide). 1.75 chosen on issue 12's choose half (2 before: the farther candidates of
+  /// random sampling are mostly chance gaps inside the surface). 0: the vertices alone.
+  double rim_band_factor = 1.75;
   /// Below this sampling irregularity the sampling is structured (range scans about 0.18, a
   /// mesh's vertices 0.15; a jittered grid 0.3, uniform random 0.5): a candidate is missing
   /// data, not a chance gap, and every candidate at structured_link_threshold linked to the
