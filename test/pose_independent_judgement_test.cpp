@@ -117,21 +117,24 @@ TEST_CASE("pose-independent judgement: a drilled plate scanned at 35 degrees has
   CHECK(loop_on_rim(detection, scene, Loop_type::surface).type == Loop_type::surface);
 }
 
-TEST_CASE("pose-independent judgement: a torus scanned 45 degrees off its axis has a physical "
-          "hole",
+TEST_CASE("pose-independent judgement: a torus scanned 45 or 55 degrees off its axis has a "
+          "physical hole",
           "[judgement]")
 {
   // The hole's rim lies on the silhouettes, whose normals are orthogonal to the view, not to
-  // the loop's own plane.
-  Scene_options options;
-  options.view_angle = 45;
-  const Scene scene = scene_of(Scene_kind::torus_scan, 6000, options);
-  const Detection detection = detect_holes_in_coordinates(scene.points);
-  CHECK(loop_on_rim(detection, scene, Loop_type::physical).type == Loop_type::physical);
-  CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
+  // the loop's own plane. At 55 degrees the loop's vector area lies 79 degrees from the view.
+  for (double view_angle : {45.0, 55.0}) {
+    CAPTURE(view_angle);
+    Scene_options options;
+    options.view_angle = view_angle;
+    const Scene scene = scene_of(Scene_kind::torus_scan, 6000, options);
+    const Detection detection = detect_holes_in_coordinates(scene.points);
+    CHECK(loop_on_rim(detection, scene, Loop_type::physical).type == Loop_type::physical);
+    CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
 
-  Detection_options opening;
-  opening.hole_plane = Hole_plane::opening;
-  const Detection before = detect_holes_in_coordinates(scene.points, opening);
-  CHECK(loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::surface);
+    Detection_options opening;
+    opening.hole_plane = Hole_plane::opening;
+    const Detection before = detect_holes_in_coordinates(scene.points, opening);
+    CHECK(loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::surface);
+  }
 }

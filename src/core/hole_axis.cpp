@@ -11,7 +11,9 @@ namespace holes3d::internal {
 namespace {
 
 // See hole_axis.
-constexpr double min_area_cosine = 0.3;
+// Rejects only directions near the loop's own plane (cosine 0): a torus scanned 50-55 degrees
+// off its axis has its hole's vector area 70-80 degrees from the rays (stop 26; 0.3 before).
+constexpr double min_area_cosine = 0.15;
 constexpr double min_turn = 0.25;
 constexpr double surround_radii = 2;
 constexpr double min_concentration = 0.6;

@@ -19,8 +19,8 @@ namespace holes3d::internal {
 ///    of their scatter, mean (n . h)^2 at most sin^2 of `orthogonal_angle`, the dot array's
 ///    test of orthogonality) and turn round it (the next eigenvalue holds 25 % of the scatter:
 ///    a small hole's nearly equal normals are orthogonal to any direction in its plane), when
-///    the loop encloses area seen along
-///    h (|A . h| >= 0.3 |A|, A its vector area): an oblique scan's hole has its rim on the
+///    the loop encloses area seen along h (|A . h| >= 0.15 |A|, A its vector area, h not in
+///    the loop's own plane): an oblique scan's hole has its rim on the
 ///    silhouettes, whose normals are orthogonal to the sensor's rays; a tube's end and a
 ///    fully sampled bore have their rims on a wall along the axis. A flat hole's rim normals
 ///    are orthogonal to every direction in its plane, along which it encloses nothing.
