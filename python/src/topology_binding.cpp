@@ -12,7 +12,6 @@
 
 #include <pybind11/stl.h>
 
-#include <algorithm>
 #include <array>
 #include <chrono>
 #include <optional>
@@ -65,11 +64,9 @@ std::optional<Betti_numbers> compute(const Point_coordinates& caller_points,
   result.triangles = persistence.number_of_triangles;
   result.betti_0 = persistence.betti_0;
   result.betti_1 = persistence.betti_1;
-  for (Edge_id e : persistence.essential_edges) {
-    const Point_id u = order.original(complex.edges()[e].u);
-    const Point_id v = order.original(complex.edges()[e].v);
-    result.essential_edges.push_back({std::min(u, v), std::max(u, v)});
-  }
+  for (Edge_id e : persistence.essential_edges)
+    result.essential_edges.push_back(
+        order.original_edge(complex.edges()[e].u, complex.edges()[e].v));
   return result;
 }
 

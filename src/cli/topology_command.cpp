@@ -12,7 +12,6 @@
 #include <holes3d/core/spatial_order.h>
 #include <holes3d/core/topological_boundary.h>
 
-#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <iostream>
@@ -186,11 +185,9 @@ void run_topology_command(const Topology_arguments& arguments, bool write_cycles
     summary.triangles = persistence.number_of_triangles;
     summary.betti_0 = persistence.betti_0;
     summary.betti_1 = persistence.betti_1;
-    for (Edge_id e : persistence.essential_edges) {
-      const Point_id u = order.original(complex.edges()[e].u);
-      const Point_id v = order.original(complex.edges()[e].v);
-      summary.essential_edges.push_back({std::min(u, v), std::max(u, v)});
-    }
+    for (Edge_id e : persistence.essential_edges)
+      summary.essential_edges.push_back(
+          order.original_edge(complex.edges()[e].u, complex.edges()[e].v));
     if (write_cycles) {
       clock.start("boundaries", 0.8);
       out->commit(cycles_text(

@@ -7,6 +7,8 @@
 
 #include <holes3d/core/types.h>
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -27,6 +29,11 @@ public:
   std::size_t size() const { return original_.size(); }
   /// The caller's id of the point at `position`.
   Point_id original(Point_id position) const { return original_[position]; }
+  /// The edge between the points at positions u and v, in the caller's ids, the smaller first.
+  std::array<Point_id, 2> original_edge(Point_id u, Point_id v) const
+  {
+    return {std::min(original_[u], original_[v]), std::max(original_[u], original_[v])};
+  }
 
   /// Per-point values of the caller's points, arranged in the order.
   /// \pre values.size() == size().
