@@ -7,6 +7,7 @@
 // Prints one line `tool=... points=... key=value ...`. Peak memory is the resident high-water
 // mark of the measured part alone: the peak is reset (/proc/self/clear_refs) once the input is
 // ready, so generating the cloud, and for GUDHI computing its edge list, is not counted.
+#include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
@@ -53,10 +54,14 @@ int run_holes3d(const holes3d::Point_coordinates& points, holes3d::Execution exe
   reset_peak_memory();
   const auto start = Clock::now();
   // As `holes3d betti`: the stages run on the points in Hilbert order.
-  const holes3d::Point_coordinates arranged = holes3d::Spatial_order(points).arrange(points);
+  const holes3d::Point_coordinates arranged =
+      holes3d::Spatial_order(points, execution).arrange(points);
   const double t_order = seconds_since(start);
   auto t = Clock::now();
-  const holes3d::Neighborhood nb = holes3d::build_neighborhood(arranged, {}, execution);
+  const holes3d::Neighborhood_options options;
+  const holes3d::Neighborhood nb = holes3d::build_neighborhood(
+      holes3d::Nearest_neighbors(arranged, options.k, execution, holes3d::Point_order::spatial),
+      options, execution);
   const double t_neighborhood = seconds_since(t);
   t = Clock::now();
   const holes3d::Rips_complex_2 rips =

@@ -426,9 +426,10 @@ TEST_CASE("detect_holes_in_coordinates: from the scale pass, the result of the p
   // The points as detect_holes_in_coordinates runs them: in their Hilbert order.
   const Spatial_order order(cloud());
   const Point_coordinates arranged = order.arrange(cloud());
-  const Detection b = detect_holes_in_coordinates(
-      Nearest_neighbors(arranged, Detection_options().neighborhood.k, Execution::parallel), {},
-      nullptr, Execution::sequential, {}, &order);
+  const Detection b =
+      detect_holes_in_coordinates(Nearest_neighbors(arranged, Detection_options().neighborhood.k,
+                                                    Execution::parallel, Point_order::spatial),
+                                  {}, nullptr, Execution::sequential, {}, &order);
   CHECK(a.diagnostics.graph_edges == b.diagnostics.graph_edges);
   CHECK(a.diagnostics.scale.average_spacing == b.diagnostics.scale.average_spacing);
   CHECK(a.per_point.normals == b.per_point.normals);

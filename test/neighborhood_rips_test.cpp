@@ -3,6 +3,7 @@
 #include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/rips_complex_2.h>
+#include <holes3d/core/spatial_order.h>
 #include <holes3d/tools/synthetic_scenes.h>
 
 #include "support/clouds.h"
@@ -13,6 +14,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <set>
 #include <stdexcept>
 #include <tuple>
@@ -31,13 +33,19 @@ Point_coordinates random_cloud(std::size_t n, std::uint64_t seed)
   return points;
 }
 
-double distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
+double squared_distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
 {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                   (a[2] - b[2]) * (a[2] - b[2]));
+  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+         (a[2] - b[2]) * (a[2] - b[2]);
 }
 
-// Brute force: N_k by (distance, id), N_eps inclusive, then symmetrised; rows ascending.
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return std::sqrt(squared_distance(a, b));
+}
+
+// Brute force: N_k by (distance, id), N_eps inclusive, then symmetrised; rows ascending. On
+// squared distances, as the graph: two that differ in their last bit may have equal roots.
 std::vector<std::vector<Point_id>> brute_force_graph(const Point_coordinates& points, std::size_t k,
                                                      double epsilon)
 {
@@ -46,10 +54,10 @@ std::vector<std::vector<Point_id>> brute_force_graph(const Point_coordinates& po
     std::vector<std::pair<double, Point_id>> others;
     for (Point_id q = 0; q < points.size(); ++q)
       if (q != p)
-        others.emplace_back(distance(points[p], points[q]), q);
+        others.emplace_back(squared_distance(points[p], points[q]), q);
     std::sort(others.begin(), others.end());
     for (std::size_t r = 0; r < others.size(); ++r)
-      if (r < k || others[r].first <= epsilon) {
+      if (r < k || others[r].first <= epsilon * epsilon) {
         rows[p].insert(others[r].second);
         rows[others[r].second].insert(p);
       }
@@ -203,6 +211,34 @@ TEST_CASE("build_neighborhood: sequential and parallel give identical graphs",
   CHECK(a.graph.offsets() == b.graph.offsets());
   CHECK(a.graph.neighbor_ids() == b.graph.neighbor_ids());
   CHECK(a.scale.average_spacing == b.scale.average_spacing);
+}
+
+TEST_CASE("Nearest_neighbors: the graph does not depend on the order the points are queried in",
+          "[core][neighborhood][determinism]")
+{
+  // Point_order::spatial skips the pass's own Hilbert sort: points in a Spatial_order are
+  // queried as given, and any others only more slowly. A grid adds ties at every distance.
+  Point_coordinates points = random_cloud(2500, 21);
+  for (int x = 0; x < 20; ++x)
+    for (int y = 0; y < 20; ++y)
+      points.push_back({2 + 0.05 * x, 0.05 * y, 0});
+  const Point_coordinates arranged = Spatial_order(points, Execution::parallel).arrange(points);
+  CHECK(arranged == Spatial_order(points).arrange(points));
+  const Neighborhood_options options;
+  for (const Point_coordinates* cloud :
+       std::array<const Point_coordinates*, 2>{&points, &arranged}) {
+    const Neighborhood any = build_neighborhood(*cloud, options, Execution::parallel);
+    const Neighborhood spatial = build_neighborhood(
+        Nearest_neighbors(*cloud, options.k, Execution::parallel, Point_order::spatial), options);
+    CHECK(spatial.scale.average_spacing == any.scale.average_spacing);
+    CHECK(spatial.graph.offsets() == any.graph.offsets());
+    CHECK(spatial.graph.neighbor_ids() == any.graph.neighbor_ids());
+    const auto expected = brute_force_graph(*cloud, options.k, any.scale.epsilon);
+    for (Point_id p = 0; p < cloud->size(); ++p) {
+      const auto row = spatial.graph.neighbors(p);
+      CHECK(std::vector<Point_id>(row.begin(), row.end()) == expected[p]);
+    }
+  }
 }
 
 TEST_CASE("build_rips_complex_2: edges and triangles equal brute force", "[core][rips]")

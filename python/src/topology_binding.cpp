@@ -5,6 +5,7 @@
 #include "bindings.h"
 #include "run_control.h"
 
+#include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
@@ -45,11 +46,12 @@ std::optional<Betti_numbers> compute(const Point_coordinates& caller_points,
   // As the command line: the stages run on the points in Hilbert order.
   if (!clock.start("order", 0))
     return std::nullopt;
-  const Spatial_order order(caller_points);
+  const Spatial_order order(caller_points, execution);
   const Point_coordinates points = order.arrange(caller_points);
   if (!clock.start("neighborhood", 0))
     return std::nullopt;
-  const Neighborhood neighborhood = build_neighborhood(points, options, execution);
+  const Neighborhood neighborhood = build_neighborhood(
+      Nearest_neighbors(points, options.k, execution, Point_order::spatial), options, execution);
   result.scale = neighborhood.scale;
   result.graph_edges = neighborhood.graph.number_of_edges();
   if (!clock.start("rips", 0.4))

@@ -69,7 +69,7 @@ Nearest_neighbors checked_nearest_neighbors(const Point_coordinates& points,
   clock.start("nearest", 0);
   const double n = static_cast<double>(points.size());
   const Budget budget = nearest_neighbors_budget(n, options.k);
-  Nearest_neighbors nearest(points, options.k, execution);
+  Nearest_neighbors nearest(points, options.k, execution, Point_order::spatial);
   clock.start("estimate", 0);
   const double default_radius = options.epsilon_factor * nearest.average_spacing();
   const double used = options.epsilon > 0 ? options.epsilon : default_radius;
@@ -111,7 +111,7 @@ Detection checked_detection(Point_coordinates& points, Normal_vectors* normals,
                             const Progress_callback& progress)
 {
   clock.start("order", 0);
-  const Spatial_order order(points);
+  const Spatial_order order(points, execution);
   points = order.arrange(points);
   if (normals)
     *normals = order.arrange(*normals);

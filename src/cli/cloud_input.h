@@ -23,7 +23,8 @@ Point_coordinates read_cloud(const std::string& path);
 /// \throws holes3d::Input_error
 Point_cloud read_cloud_with_normals(const std::string& path);
 
-/// The scale pass (Nearest_neighbors) of `points` for options.k, then the graph of `options`
+/// The scale pass (Nearest_neighbors) of `points`, arranged in a Spatial_order, for options.k,
+/// then the graph of `options`
 /// (epsilon 0: epsilon_factor x the pass's average spacing) checked against the memory and
 /// locality budget (the memory the process held before the pass included): refuses a radius
 /// within which most points have no neighbour, and warns (stderr) when the radius joins every

@@ -167,7 +167,7 @@ void run_topology_command(const Topology_arguments& arguments, bool write_cycles
     record.points = points.size();
     // The stages run on the points in Hilbert order (as detect's); ids printed are the file's.
     clock.start("order", 0);
-    const Spatial_order order(points);
+    const Spatial_order order(points, execution);
     points = order.arrange(points);
     Nearest_neighbors nearest =
         checked_nearest_neighbors(points, options.cloud, options.neighborhood, execution, clock);

@@ -76,7 +76,7 @@ struct Nearest_neighbors::Search
 };
 
 Nearest_neighbors::Nearest_neighbors(const Point_coordinates& points, std::size_t k,
-                                     Execution execution)
+                                     Execution execution, Point_order point_order)
     : points_(&points), k_(k), search_(std::make_unique<Search>())
 {
   if (points.size() < 2)
@@ -91,27 +91,38 @@ Nearest_neighbors::Nearest_neighbors(const Point_coordinates& points, std::size_
   s.k = std::min(k, n - 1);
 
   // The tree holds the points in Hilbert order and the queries run in that order: scans come
-  // shuffled, and neighbouring queries then touch neighbouring memory. Everything stored below
-  // is indexed by point id, so the order never shows.
+  // shuffled, and neighbouring queries then touch neighbouring memory. Points in a spatial
+  // order already keep it (sorting them again took 0.2 s at 1M). Everything stored below is
+  // indexed by point id, so the order never shows.
   s.cgal_points.reserve(n);
   for (const auto& p : points)
     s.cgal_points.emplace_back(p[0], p[1], p[2]);
-  std::vector<std::size_t> hilbert(n); // the adapter's key type
-  std::iota(hilbert.begin(), hilbert.end(), std::size_t(0));
-  CGAL::hilbert_sort(
-      hilbert.begin(), hilbert.end(),
-      CGAL::Spatial_sort_traits_adapter_3<Kernel, Point_map>(Point_map(s.cgal_points.data())),
-      CGAL::Hilbert_sort_middle_policy());
-  s.order.assign(hilbert.begin(), hilbert.end());
-  internal::release_memory(hilbert);
+  s.order.resize(n);
+  if (point_order == Point_order::spatial) {
+    std::iota(s.order.begin(), s.order.end(), Point_id(0));
+  } else {
+    std::vector<std::size_t> hilbert(n); // the adapter's key type
+    std::iota(hilbert.begin(), hilbert.end(), std::size_t(0));
+    CGAL::hilbert_sort(
+        hilbert.begin(), hilbert.end(),
+        CGAL::Spatial_sort_traits_adapter_3<Kernel, Point_map>(Point_map(s.cgal_points.data())),
+        CGAL::Hilbert_sort_middle_policy());
+    s.order.assign(hilbert.begin(), hilbert.end());
+    internal::release_memory(hilbert);
+    for (std::size_t j = 0; j < n; ++j)
+      s.cgal_points[j] =
+          Point_3(points[s.order[j]][0], points[s.order[j]][1], points[s.order[j]][2]);
+  }
   const std::vector<Point_id>& order = s.order;
-  for (std::size_t j = 0; j < n; ++j)
-    s.cgal_points[j] = Point_3(points[order[j]][0], points[order[j]][1], points[order[j]][2]);
   s.point_map = Point_map(s.cgal_points.data());
   s.tree = std::make_unique<Tree>(boost::counting_iterator<Point_id>(0),
                                   boost::counting_iterator<Point_id>(static_cast<Point_id>(n)),
                                   Tree::Splitter(), Traits(s.point_map));
-  s.tree->build(); // before the concurrent queries: the tree builds lazily otherwise
+  // Before the concurrent queries (the tree builds lazily otherwise); its halves in parallel.
+  if (execution == Execution::parallel)
+    s.tree->template build<CGAL::Parallel_if_available_tag>();
+  else
+    s.tree->build();
   const K_neighbor_search::Distance distance(s.point_map);
 
   // One k-nearest search per point: the per-point spacing, CGAL's definition (the mean distance
@@ -123,9 +134,11 @@ Nearest_neighbors::Nearest_neighbors(const Point_coordinates& points, std::size_
   std::vector<double> spacing(n);
   internal::parallel_for(n, execution, [&](std::size_t j) {
     const Point_id i = order[j];
+    // Unsorted: the order below is ours.
     K_neighbor_search search(*s.tree, s.cgal_points[j], static_cast<unsigned int>(kept + 1), 0,
-                             true, distance);
+                             true, distance, false);
     std::vector<std::pair<double, Point_id>> by_distance;
+    by_distance.reserve(kept + 1);
     bool self_seen = false;
     for (const auto& neighbor : search) {
       // The query itself, or a duplicate of it in its place when the search returned kept + 1

@@ -15,16 +15,28 @@ namespace holes3d {
 struct Neighborhood;
 struct Neighborhood_options;
 
+/// How a cloud's points lie in memory when the scale pass gets them.
+enum class Point_order {
+  /// In any order (a shuffled scan): the pass queries them along a Hilbert curve of its own,
+  /// so that consecutive queries touch nearby memory.
+  any,
+  /// Already along a Hilbert curve (Spatial_order, as the pipeline runs them): queried as
+  /// given, without sorting them again.
+  spatial
+};
+
 /// The scale pass over a cloud: its kd-tree, every point's nearest neighbours and the average
 /// spacing, which the neighbourhood graph then uses up (build_neighborhood(Nearest_neighbors&&)).
 class Nearest_neighbors
 {
 public:
   /// Builds the tree and finds, for every point, its nearest other points (at least k + 1 and
-  /// 6, in (distance, id) order). Keeps a reference to `points`, which must outlive it.
+  /// 6, in (distance, id) order). Keeps a reference to `points`, which must outlive it. The
+  /// result does not depend on `order`, only the time it takes.
   /// \throws std::invalid_argument if k == 0 or there are fewer than 2 points.
   Nearest_neighbors(const Point_coordinates& points, std::size_t k,
-                    Execution execution = Execution::sequential);
+                    Execution execution = Execution::sequential,
+                    Point_order order = Point_order::any);
   /// Takes over the other's tree and lists.
   Nearest_neighbors(Nearest_neighbors&&) noexcept;
   /// Takes over the other's tree and lists.

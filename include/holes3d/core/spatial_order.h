@@ -20,10 +20,11 @@ class Spatial_order
 {
 public:
   /// The points along a Hilbert curve (CGAL::hilbert_sort, middle policy), the same for any
-  /// order of the same points (coincident points by their ids).
+  /// order of the same points (coincident points by their ids) and any `execution`.
   /// \throws std::invalid_argument for a coordinate that is NaN or infinite, or more points
   ///         than 32-bit ids name.
-  explicit Spatial_order(const Point_coordinates& points);
+  explicit Spatial_order(const Point_coordinates& points,
+                         Execution execution = Execution::sequential);
 
   /// The number of points.
   std::size_t size() const { return original_.size(); }
