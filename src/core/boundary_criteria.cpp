@@ -92,6 +92,16 @@ Vector_3 eigenvalues_descending(const Eigen::Matrix3d& matrix)
   return {std::max(ascending[2], 0.0), std::max(ascending[1], 0.0), std::max(ascending[0], 0.0)};
 }
 
+/// One thread's working arrays, reused from point to point (four allocations a point took 3 %
+/// of the criteria's time).
+struct Criteria_scratch
+{
+  std::vector<Vector_3> offsets;
+  std::vector<double> squared_distances;
+  std::vector<Directed_neighbor> directed;
+  std::vector<double> weights;
+};
+
 class Point_criteria
 {
 public:
@@ -100,16 +110,18 @@ public:
   {
   }
 
-  Boundary_criteria operator()(Point_id p, Id_range<Point_id> neighbors,
-                               const Vector_3& normal) const
+  Boundary_criteria operator()(Point_id p, Id_range<Point_id> neighbors, const Vector_3& normal,
+                               Criteria_scratch& scratch) const
   {
     Boundary_criteria result;
     const Vector_3& origin = points_[p];
     const Tangent_frame frame = make_tangent_frame(normal);
 
     // Offsets q - p: a cloud far from the origin keeps its precision.
-    std::vector<Vector_3> offsets(neighbors.size());
-    std::vector<double> squared_distances(neighbors.size());
+    std::vector<Vector_3>& offsets = scratch.offsets;
+    std::vector<double>& squared_distances = scratch.squared_distances;
+    offsets.resize(neighbors.size());
+    squared_distances.resize(neighbors.size());
     double distance_sum = 0;
     for (std::size_t i = 0; i < neighbors.size(); ++i) {
       offsets[i] = difference(points_[neighbors[i]], origin);
@@ -120,8 +132,8 @@ public:
     result.mean_distance = r;
 
     // Angle criterion.
-    std::vector<Directed_neighbor> directed;
-    directed.reserve(neighbors.size());
+    std::vector<Directed_neighbor>& directed = scratch.directed;
+    directed.clear();
     // Compared squared: std::hypot took 2 % of a 1M-point detect.
     const double no_direction = direction_tolerance * r;
     for (std::size_t i = 0; i < neighbors.size(); ++i) {
@@ -160,7 +172,8 @@ public:
     // weighs 1 and the weight sum never underflows.
     const double sigma = options_.gaussian_width_factor * r;
     const double nearest2 = *std::min_element(squared_distances.begin(), squared_distances.end());
-    std::vector<double> weights(neighbors.size());
+    std::vector<double>& weights = scratch.weights;
+    weights.resize(neighbors.size());
     double weight_sum = 0;
     Vector_3 mean{};
     for (std::size_t i = 0; i < neighbors.size(); ++i) {
@@ -251,9 +264,10 @@ std::vector<Boundary_criteria> compute_boundary_criteria(const Point_coordinates
   }
   const Point_criteria criteria(points, options);
   std::vector<Boundary_criteria> result(points.size());
+  internal::Per_thread<Criteria_scratch> scratch([] { return Criteria_scratch(); });
   internal::parallel_for(points.size(), execution, [&](std::size_t p) {
     const auto id = static_cast<Point_id>(p);
-    result[p] = criteria(id, graph.neighbors(id), normals[p]);
+    result[p] = criteria(id, graph.neighbors(id), normals[p], scratch.local());
   });
   return result;
 }
