@@ -278,8 +278,9 @@ Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
     return std::make_pair(first, first + (wider ? wider_rows[j].size() : k));
   };
 
-  // Symmetrise: t in row j or j in row t. Row j and the one-way edges into j, counted, then
-  // placed by atomic cursors (their order does not matter: each row is sorted at the end).
+  // Symmetrise: t in row j or j in row t. The one-way edges (j in no row of t) are found once,
+  // counted per target and kept per thread; row j and the edges into j are then placed, those
+  // by atomic cursors (their order does not matter: each row is sorted at the end).
   const auto one_way = [&](Point_id from, Point_id to) {
     const auto [first, last] = row_of(to);
     return !std::binary_search(first, last, from);
@@ -287,32 +288,54 @@ Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
   std::vector<std::atomic<std::uint32_t>> incoming(n);
   for (auto& count : incoming)
     count.store(0, std::memory_order_relaxed);
-  internal::parallel_for(n, execution, [&](std::size_t j) {
-    const auto [first, last] = row_of(j);
-    for (const Point_id* t = first; t != last; ++t)
-      if (one_way(static_cast<Point_id>(j), *t))
-        incoming[*t].fetch_add(1, std::memory_order_relaxed);
-  });
   std::vector<std::size_t> slot_offsets(n + 1, 0);
-  for (std::size_t j = 0; j < n; ++j) {
-    const auto [first, last] = row_of(j);
-    slot_offsets[j + 1] =
-        slot_offsets[j] + std::size_t(last - first) + incoming[j].load(std::memory_order_relaxed);
+  std::vector<Point_id> slot_neighbors;
+  { // The one-way edges (about 9 % of the rows' entries) are freed once placed.
+    using Directed_edge = std::pair<Point_id, Point_id>; // (into, from)
+    internal::Per_thread<std::vector<Directed_edge>> one_way_edges(
+        [] { return std::vector<Directed_edge>(); });
+    internal::parallel_for(n, execution, [&](std::size_t j) {
+      const auto [first, last] = row_of(j);
+      for (const Point_id* t = first; t != last; ++t)
+        if (one_way(static_cast<Point_id>(j), *t)) {
+          incoming[*t].fetch_add(1, std::memory_order_relaxed);
+          one_way_edges.local().emplace_back(*t, static_cast<Point_id>(j));
+        }
+    });
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto [first, last] = row_of(j);
+      slot_offsets[j + 1] =
+          slot_offsets[j] + std::size_t(last - first) + incoming[j].load(std::memory_order_relaxed);
+    }
+    slot_neighbors.resize(slot_offsets[n]);
+    internal::parallel_for(n, execution, [&](std::size_t j) {
+      const auto [first, last] = row_of(j);
+      std::copy(first, last, slot_neighbors.begin() + static_cast<std::ptrdiff_t>(slot_offsets[j]));
+    });
+    for (const std::vector<Directed_edge>& edges : one_way_edges)
+      internal::parallel_for(edges.size(), execution, [&](std::size_t e) {
+        const auto [into, from] = edges[e];
+        slot_neighbors[slot_offsets[into + 1] -
+                       incoming[into].fetch_sub(1, std::memory_order_relaxed)] = from;
+      });
   }
-  std::vector<Point_id> slot_neighbors(slot_offsets[n]);
-  internal::parallel_for(n, execution, [&](std::size_t j) {
-    const auto [first, last] = row_of(j);
-    std::copy(first, last, slot_neighbors.begin() + static_cast<std::ptrdiff_t>(slot_offsets[j]));
-    for (const Point_id* t = first; t != last; ++t)
-      if (one_way(static_cast<Point_id>(j), *t))
-        slot_neighbors[slot_offsets[*t + 1] -
-                       incoming[*t].fetch_sub(1, std::memory_order_relaxed)] =
-            static_cast<Point_id>(j);
-  });
   internal::release_memory(nearest_rows);
   internal::release_memory(wider_rows);
   internal::release_memory(incoming);
 
+  // Points queried as given (Point_order::spatial) have their ids for slots: each row is only
+  // sorted, in place (a second copy of the graph was 1 GB at 10M points).
+  bool slots_are_ids = true;
+  for (std::size_t j = 0; j < n && slots_are_ids; ++j)
+    slots_are_ids = order[j] == j;
+  if (slots_are_ids) {
+    internal::parallel_for(n, execution, [&](std::size_t j) {
+      std::sort(slot_neighbors.begin() + static_cast<std::ptrdiff_t>(slot_offsets[j]),
+                slot_neighbors.begin() + static_cast<std::ptrdiff_t>(slot_offsets[j + 1]));
+    });
+    result.graph = Neighborhood_graph(std::move(slot_offsets), std::move(slot_neighbors));
+    return result;
+  }
   // From slots to ids: each row moves to its point's place, its slots turned into ids.
   std::vector<Point_id> slot_of(n);
   for (std::size_t j = 0; j < n; ++j)

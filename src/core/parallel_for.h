@@ -46,7 +46,7 @@ void parallel_for(std::size_t n, Execution execution, const Body& body,
 
 #ifdef CGAL_LINKED_WITH_TBB
 /// Scratch space for the bodies: one T per thread that asks for it, made by the given function
-/// the first time (`local()`).
+/// the first time (`local()`); iterating visits every thread's T.
 template <class T>
 using Per_thread = tbb::enumerable_thread_specific<T>;
 #else
@@ -60,6 +60,8 @@ public:
   {
   }
   T& local() { return value_; }
+  T* begin() { return &value_; }
+  T* end() { return &value_ + 1; }
 
 private:
   T value_;
