@@ -46,6 +46,10 @@ using K_neighbor_search = CGAL::Orthogonal_k_neighbor_search<Traits>;
 using Tree = K_neighbor_search::Tree;
 using Fuzzy_sphere = CGAL::Fuzzy_sphere<Traits>;
 
+// Points per kd-tree leaf: with 26 nearest asked for, leaves of 20 made the searches 2-4 % faster
+// than CGAL's default of 10 (1M and 300k planes; 5, 32 and 48 were slower).
+constexpr unsigned int tree_bucket_size = 20;
+
 // The number of nearest points (the query itself included) that CGAL's compute_average_spacing
 // averages over for its default of 6 neighbours.
 constexpr std::size_t spacing_neighbors = 6;
@@ -117,7 +121,7 @@ Nearest_neighbors::Nearest_neighbors(const Point_coordinates& points, std::size_
   s.point_map = Point_map(s.cgal_points.data());
   s.tree = std::make_unique<Tree>(boost::counting_iterator<Point_id>(0),
                                   boost::counting_iterator<Point_id>(static_cast<Point_id>(n)),
-                                  Tree::Splitter(), Traits(s.point_map));
+                                  Tree::Splitter(tree_bucket_size), Traits(s.point_map));
   // Before the concurrent queries (the tree builds lazily otherwise); its halves in parallel.
   if (execution == Execution::parallel)
     s.tree->template build<CGAL::Parallel_if_available_tag>();
