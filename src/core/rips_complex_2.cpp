@@ -71,14 +71,18 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
   complex.epsilon_ = epsilon;
   std::vector<Rips_edge>& edges = complex.edges_;
   edges.resize(upper[n]);
+  // Each edge holds its row slot in place of v while sorted: within a row the slots follow v,
+  // so (length, u, slot) is the order of (length, u, v), and the slot then gives v and the
+  // edge's rank without a search.
   std::vector<Point_id> upper_end(upper[n]); // the v of each edge, in row order
   internal::parallel_for(n, execution, [&](std::size_t u) {
     std::size_t slot = upper[u];
     for (Point_id v : graph.neighbors(static_cast<Point_id>(u)))
       if (v > u && within(static_cast<Point_id>(u), v)) {
         upper_end[slot] = v;
-        edges[slot++] = Rips_edge{static_cast<Point_id>(u), v,
-                                  std::sqrt(squared_distance(static_cast<Point_id>(u), v))};
+        edges[slot] = Rips_edge{static_cast<Point_id>(u), static_cast<Point_id>(slot),
+                                std::sqrt(squared_distance(static_cast<Point_id>(u), v))};
+        ++slot;
       }
   });
   // A total order: any sort gives the same sequence.
@@ -89,34 +93,37 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
 #endif
     std::sort(edges.begin(), edges.end(), Filtration_less());
 
-  // row_slot(u, v): the row-order position of edge {u, v}, u < v; rank maps it to the edge id.
-  const auto row_slot = [&](Point_id u, Point_id v) {
-    const auto first = upper_end.begin() + static_cast<std::ptrdiff_t>(upper[u]);
-    const auto last = upper_end.begin() + static_cast<std::ptrdiff_t>(upper[u + 1]);
-    return static_cast<std::size_t>(std::lower_bound(first, last, v) - upper_end.begin());
-  };
+  // rank: the row slot of edge {u, v}, u < v, to its edge id.
   std::vector<Edge_id> rank(edges.size());
   internal::parallel_for(edges.size(), execution, [&](std::size_t e) {
-    rank[row_slot(edges[e].u, edges[e].v)] = static_cast<Edge_id>(e);
+    const Point_id slot = edges[e].v;
+    rank[slot] = static_cast<Edge_id>(e);
+    edges[e].v = upper_end[slot];
   });
 
-  // Per-vertex adjacency: the graph row filtered to epsilon is already sorted by id.
+  // Per-vertex adjacency, each row by id: the lower neighbours (q < p), then the upper ones
+  // (p's row of upper_end). The lower ones are the upper rows read by target: visited by
+  // increasing u, each target's row fills in id order (no search: finding each lower edge's
+  // row slot took a quarter of the stage).
   std::vector<std::size_t>& offsets = complex.offsets_;
   offsets = std::move(degree);
   std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
   complex.adjacent_.resize(offsets[n]);
   complex.incident_.resize(offsets[n]);
   internal::parallel_for(n, execution, [&](std::size_t p) {
-    std::size_t slot = offsets[p];
-    std::size_t next_upper = upper[p];
-    for (Point_id q : graph.neighbors(static_cast<Point_id>(p))) {
-      if (!within(static_cast<Point_id>(p), q))
-        continue;
-      const std::size_t row = q > p ? next_upper++ : row_slot(q, static_cast<Point_id>(p));
-      complex.adjacent_[slot] = q;
-      complex.incident_[slot++] = rank[row];
+    std::size_t at = offsets[p + 1] - (upper[p + 1] - upper[p]);
+    for (std::size_t slot = upper[p]; slot < upper[p + 1]; ++slot, ++at) {
+      complex.adjacent_[at] = upper_end[slot];
+      complex.incident_[at] = rank[slot];
     }
   });
+  std::vector<std::size_t> lower_fill(offsets.begin(), offsets.end() - 1);
+  for (std::size_t u = 0; u < n; ++u)
+    for (std::size_t slot = upper[u]; slot < upper[u + 1]; ++slot) {
+      const std::size_t at = lower_fill[upper_end[slot]]++;
+      complex.adjacent_[at] = static_cast<Point_id>(u);
+      complex.incident_[at] = rank[slot];
+    }
   return complex;
 }
 
