@@ -328,7 +328,7 @@ Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,
   internal::release_memory(incoming);
 
   // Points queried as given (Point_order::spatial) have their ids for slots: each row is only
-  // sorted, in place (a second copy of the graph was 1 GB at 10M points).
+  // sorted, in place, without a renamed copy of the graph.
   bool slots_are_ids = true;
   for (std::size_t j = 0; j < n && slots_are_ids; ++j)
     slots_are_ids = order[j] == j;
