@@ -7,7 +7,6 @@
 // Prints one line `tool=... points=... key=value ...`. Peak memory is the resident high-water
 // mark of the measured part alone: the peak is reset (/proc/self/clear_refs) once the input is
 // ready, so generating the cloud, and for GUDHI computing its edge list, is not counted.
-#include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
@@ -58,10 +57,8 @@ int run_holes3d(const holes3d::Point_coordinates& points, holes3d::Execution exe
       holes3d::Spatial_order(points, execution).arrange(points);
   const double t_order = seconds_since(start);
   auto t = Clock::now();
-  const holes3d::Neighborhood_options options;
-  const holes3d::Neighborhood nb = holes3d::build_neighborhood(
-      holes3d::Nearest_neighbors(arranged, options.k, execution, holes3d::Point_order::spatial),
-      options, execution);
+  const holes3d::Neighborhood nb =
+      holes3d::build_neighborhood(arranged, {}, execution, holes3d::Point_order::spatial);
   const double t_neighborhood = seconds_since(t);
   t = Clock::now();
   const holes3d::Rips_complex_2 rips =

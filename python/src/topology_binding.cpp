@@ -5,7 +5,6 @@
 #include "bindings.h"
 #include "run_control.h"
 
-#include <holes3d/core/nearest_neighbors.h>
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/persistence.h>
 #include <holes3d/core/rips_complex_2.h>
@@ -50,8 +49,8 @@ std::optional<Betti_numbers> compute(const Point_coordinates& caller_points,
   const Point_coordinates points = order.arrange(caller_points);
   if (!clock.start("neighborhood", 0))
     return std::nullopt;
-  const Neighborhood neighborhood = build_neighborhood(
-      Nearest_neighbors(points, options.k, execution, Point_order::spatial), options, execution);
+  const Neighborhood neighborhood =
+      build_neighborhood(points, options, execution, Point_order::spatial);
   result.scale = neighborhood.scale;
   result.graph_edges = neighborhood.graph.number_of_edges();
   if (!clock.start("rips", 0.4))

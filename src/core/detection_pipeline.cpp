@@ -128,9 +128,9 @@ void restore_caller_ids(Detection& detection, const Spatial_order& order)
   per_point.loop_of_point = order.restore(per_point.loop_of_point);
 }
 
-/// The pipeline on `points`, from their scale pass when one is given (else it runs first, on
-/// the points as the spatial order they are in); when the points are the caller's arranged in
-/// `order`, the result is in the caller's ids.
+/// The pipeline on `points`, which are in a spatial order, from their scale pass when one is
+/// given (else it runs first, querying them as given); when the points are the caller's
+/// arranged in `order`, the result is in the caller's ids.
 Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
                  const Detection_options& options, const Normal_vectors* normals,
                  Execution execution, const Progress_callback& progress, const Spatial_order* order)
@@ -143,10 +143,9 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
 
   if (!clock.start("neighborhood", 0))
     return cancelled(detection, clock);
-  const Neighborhood neighborhood = build_neighborhood(
-      nearest ? std::move(*nearest)
-              : Nearest_neighbors(points, options.neighborhood.k, execution, Point_order::spatial),
-      options.neighborhood, execution);
+  const Neighborhood neighborhood =
+      nearest ? build_neighborhood(std::move(*nearest), options.neighborhood, execution)
+              : build_neighborhood(points, options.neighborhood, execution, Point_order::spatial);
   record_scale(detection, neighborhood, points);
   const double epsilon = neighborhood.scale.epsilon;
   const double spacing = sampling_spacing(neighborhood.scale, options);

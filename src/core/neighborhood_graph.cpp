@@ -197,10 +197,12 @@ void Nearest_neighbors::append_points_near(Point_id p, double radius,
 }
 
 Neighborhood build_neighborhood(const Point_coordinates& points,
-                                const Neighborhood_options& options, Execution execution)
+                                const Neighborhood_options& options, Execution execution,
+                                Point_order order)
 {
   check_radius(options);
-  return build_neighborhood(Nearest_neighbors(points, options.k, execution), options, execution);
+  return build_neighborhood(Nearest_neighbors(points, options.k, execution, order), options,
+                            execution);
 }
 
 Neighborhood build_neighborhood(Nearest_neighbors&& nearest_neighbors,

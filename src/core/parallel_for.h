@@ -1,16 +1,18 @@
-// A loop over [0, n) that runs on TBB when asked and available. Bodies write disjoint slots, so
-// the result does not depend on the schedule.
+// A loop over [0, n) and a sort that run on TBB when asked and available. Bodies write disjoint
+// slots, and sorts take total orders, so the result does not depend on the schedule.
 #ifndef HOLES3D_SRC_CORE_PARALLEL_FOR_H
 #define HOLES3D_SRC_CORE_PARALLEL_FOR_H
 
 #include <holes3d/core/types.h>
 
+#include <algorithm>
 #include <cstddef>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #include <tbb/partitioner.h>
 #endif
 
@@ -42,6 +44,22 @@ void parallel_for(std::size_t n, Execution execution, const Body& body,
 #endif
   for (std::size_t i = 0; i < n; ++i)
     body(i);
+}
+
+/// Sorts [first, last) by `less`, which must be a total order: any sort then gives the same
+/// sequence, on any number of threads.
+template <class Iterator, class Less>
+void parallel_sort(Iterator first, Iterator last, const Less& less, Execution execution)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if (execution == Execution::parallel) {
+    tbb::parallel_sort(first, last, less);
+    return;
+  }
+#else
+  (void)execution;
+#endif
+  std::sort(first, last, less);
 }
 
 #ifdef CGAL_LINKED_WITH_TBB

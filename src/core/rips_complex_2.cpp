@@ -10,10 +10,6 @@
 #include <string>
 #include <tuple>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
-
 namespace holes3d {
 
 namespace {
@@ -73,7 +69,7 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
   edges.resize(upper[n]);
   // Each edge holds its row slot in place of v while sorted: within a row the slots follow v,
   // so (length, u, slot) is the order of (length, u, v), and the slot then gives v and the
-  // edge's rank without a search.
+  // edge's rank without a search. Slots fit a Point_id: edges are fewer than 32-bit ids name.
   std::vector<Point_id> upper_end(upper[n]); // the v of each edge, in row order
   internal::parallel_for(n, execution, [&](std::size_t u) {
     std::size_t slot = upper[u];
@@ -85,13 +81,7 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
         ++slot;
       }
   });
-  // A total order: any sort gives the same sequence.
-#ifdef CGAL_LINKED_WITH_TBB
-  if (execution == Execution::parallel)
-    tbb::parallel_sort(edges.begin(), edges.end(), Filtration_less());
-  else
-#endif
-    std::sort(edges.begin(), edges.end(), Filtration_less());
+  internal::parallel_sort(edges.begin(), edges.end(), Filtration_less(), execution);
 
   // rank: the row slot of edge {u, v}, u < v, to its edge id.
   std::vector<Edge_id> rank(edges.size());

@@ -1,5 +1,7 @@
 #include <holes3d/core/spatial_order.h>
 
+#include "parallel_for.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
@@ -12,10 +14,6 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
 
 namespace holes3d {
 
@@ -39,17 +37,13 @@ Spatial_order::Spatial_order(const Point_coordinates& points, Execution executio
   std::vector<std::size_t> order(points.size()); // the adapter's key type
   std::iota(order.begin(), order.end(), std::size_t(0));
   // hilbert_sort leaves the points of a cell that all fall in one of its octants in the order
-  // it got them: sorted by position first, the order is the same whatever the caller's. A
-  // total order: any sort gives the same sequence.
-  const auto by_position = [&points](std::size_t a, std::size_t b) {
-    return std::tie(points[a], a) < std::tie(points[b], b);
-  };
-#ifdef CGAL_LINKED_WITH_TBB
-  if (execution == Execution::parallel)
-    tbb::parallel_sort(order.begin(), order.end(), by_position);
-  else
-#endif
-    std::sort(order.begin(), order.end(), by_position);
+  // it got them: sorted by position first, the order is the same whatever the caller's.
+  internal::parallel_sort(
+      order.begin(), order.end(),
+      [&points](std::size_t a, std::size_t b) {
+        return std::tie(points[a], a) < std::tie(points[b], b);
+      },
+      execution);
   CGAL::hilbert_sort(
       order.begin(), order.end(),
       CGAL::Spatial_sort_traits_adapter_3<Kernel, Point_map>(Point_map(copies.data())),

@@ -15,16 +15,6 @@ namespace holes3d {
 struct Neighborhood;
 struct Neighborhood_options;
 
-/// How a cloud's points lie in memory when the scale pass gets them.
-enum class Point_order {
-  /// In any order (a shuffled scan): the pass queries them along a Hilbert curve of its own,
-  /// so that consecutive queries touch nearby memory.
-  any,
-  /// Already along a Hilbert curve (Spatial_order, as the pipeline runs them): queried as
-  /// given, without sorting them again.
-  spatial
-};
-
 /// The scale pass over a cloud: its kd-tree, every point's nearest neighbours and the average
 /// spacing, which the neighbourhood graph then uses up (build_neighborhood(Nearest_neighbors&&)).
 class Nearest_neighbors

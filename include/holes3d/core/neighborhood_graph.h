@@ -71,12 +71,13 @@ struct Neighborhood
 /// Builds the symmetric k-epsilon-NN graph with one CGAL kd-tree: N_k(p) = the k nearest other
 /// points, N_epsilon(p) = the other points within epsilon (inclusive), kNN_eps = their union,
 /// made symmetric. Ties in the k-th distance are broken by smaller id, so the result is a
-/// function of the coordinates alone, whatever the thread count.
+/// function of the coordinates alone, whatever the thread count and `order`.
 /// \throws std::invalid_argument if k == 0, epsilon < 0 or not finite, epsilon_factor <= 0,
 ///         or fewer than 2 points.
 Neighborhood build_neighborhood(const Point_coordinates& points,
                                 const Neighborhood_options& options = {},
-                                Execution execution = Execution::sequential);
+                                Execution execution = Execution::sequential,
+                                Point_order order = Point_order::any);
 
 } // namespace holes3d
 

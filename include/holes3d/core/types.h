@@ -20,6 +20,17 @@ using Point_coordinates = std::vector<std::array<double, 3>>;
 /// How a stage runs. Parallel and sequential runs give identical results.
 enum class Execution { sequential, parallel };
 
+/// How a cloud's points lie in memory when the neighbour searches get them; the results do not
+/// depend on it, only the time they take.
+enum class Point_order {
+  /// In any order (a shuffled scan): the searches query them along a Hilbert curve of their
+  /// own, so that consecutive queries touch nearby memory.
+  any,
+  /// Already along a Hilbert curve (Spatial_order, as the pipeline runs them): queried as
+  /// given, without sorting them again.
+  spatial
+};
+
 /// A read-only view of consecutive ids (a CSR row).
 template <class Id>
 class Id_range
