@@ -1,6 +1,7 @@
 // The holebench scores on hand-made detections of a unit grid with two square holes, whose
 // values follow from counting grid points: perfect, empty, everything, a shifted loop, a loop
 // over two holes, open loops, votes and a hole given by its axis only.
+#include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/spacing.h>
 #include <holes3d/tools/evaluation.h>
 
@@ -8,6 +9,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -116,6 +118,33 @@ TEST_CASE("median_nearest_neighbor_spacing: grid, duplicates and too few points"
   CHECK(median_nearest_neighbor_spacing({{0, 0, 0}, {1, 0, 0}, {4, 0, 0}, {20, 0, 0}}) ==
         Approx(2));
   CHECK_THROWS_AS(median_nearest_neighbor_spacing({{0, 0, 0}}), std::invalid_argument);
+}
+
+TEST_CASE("sampling_irregularity: regular, graded and random sampling", "[evaluation]")
+{
+  const auto irregularity = [](const Point_coordinates& points) {
+    return sampling_irregularity(points, build_neighborhood(points).graph);
+  };
+  CHECK(irregularity(Grid_scene(30, 30, {}).points()) == Approx(0).margin(1e-6));
+  // Scan lines 2 apart whose rays spread by 3 % a step (0.5 to 1.6): the nearest distances
+  // vary by a third about their mean across the cloud, the sampling is as regular as the grid.
+  Point_coordinates graded;
+  for (int line = 0; line < 20; ++line) {
+    double x = 0;
+    for (int ray = 0; ray < 40; ++ray, x += 0.5 * std::pow(1.03, ray))
+      graded.push_back({x, 2.0 * line, 0});
+  }
+  CHECK(irregularity(graded) < 0.05);
+  // Uniform random points: the nearest distance's spread of a Poisson process (0.52).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(0, 40);
+  Point_coordinates uniform(2000);
+  for (auto& p : uniform)
+    p = {coordinate(random), coordinate(random), 0};
+  CHECK(irregularity(uniform) == Approx(0.5).margin(0.08));
+  const Point_coordinates two = {{0, 0, 0}, {1, 0, 0}};
+  CHECK_THROWS_AS(sampling_irregularity(graded, build_neighborhood(two).graph),
+                  std::invalid_argument);
 }
 
 TEST_CASE("evaluate_detection: perfect detection scores 1 everywhere", "[evaluation]")

@@ -119,7 +119,7 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
       ->type_name("F");
   detect
       ->add_option("--structured-irregularity", arguments.structured_irregularity,
-                   "Below this sampling irregularity (range scans about 0.18, uniform random "
+                   "Below this sampling irregularity (range scans about 0.08, uniform random "
                    "0.5) every candidate at --link-threshold linked to the reported boundary "
                    "through such candidates is a boundary point too (a scan border or small "
                    "hole that closes no loop); 0 turns it off (default: " +

@@ -42,13 +42,14 @@ Detection cancelled(const Detection& detection, Stage_clock& clock)
 }
 
 void record_scale(Detection& detection, const Neighborhood& neighborhood,
-                  const Point_coordinates& points)
+                  const Point_coordinates& points, Execution execution)
 {
   detection.diagnostics.scale = neighborhood.scale;
   detection.options.neighborhood.epsilon = neighborhood.scale.epsilon;
   detection.options.neighborhood.k = neighborhood.scale.k;
   detection.diagnostics.graph_edges = neighborhood.graph.number_of_edges();
-  detection.diagnostics.sampling_irregularity = sampling_irregularity(points, neighborhood.graph);
+  detection.diagnostics.sampling_irregularity =
+      sampling_irregularity(points, neighborhood.graph, execution);
 }
 
 /// A detection of `points` with its options, once they and the normals are known to be usable;
@@ -146,7 +147,7 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
   const Neighborhood neighborhood =
       nearest ? build_neighborhood(std::move(*nearest), options.neighborhood, execution)
               : build_neighborhood(points, options.neighborhood, execution, Point_order::spatial);
-  record_scale(detection, neighborhood, points);
+  record_scale(detection, neighborhood, points, execution);
   const double epsilon = neighborhood.scale.epsilon;
   const double spacing = sampling_spacing(neighborhood.scale, options);
 

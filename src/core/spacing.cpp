@@ -3,6 +3,8 @@
 #include <holes3d/internal/median.h>
 #include <holes3d/internal/vector_3.h>
 
+#include "parallel_for.h"
+
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Simple_cartesian.h>
@@ -54,24 +56,39 @@ double median_nearest_neighbor_spacing(const Point_coordinates& points)
   return internal::median(std::move(nearest));
 }
 
-double sampling_irregularity(const Point_coordinates& points, const Neighborhood_graph& graph)
+double sampling_irregularity(const Point_coordinates& points, const Neighborhood_graph& graph,
+                             Execution execution)
 {
   if (graph.number_of_points() != points.size())
     throw std::invalid_argument("sampling_irregularity: a graph on " +
                                 std::to_string(graph.number_of_points()) + " points for " +
                                 std::to_string(points.size()));
+  const std::size_t n = points.size();
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+  internal::parallel_for(n, execution, [&](std::size_t p) {
+    for (Point_id q : graph.neighbors(static_cast<Point_id>(p)))
+      nearest[p] = std::min(nearest[p], internal::distance(points[p], points[q]));
+  });
+  // Each nearest distance against the mean of its neighbours' own: a density that changes
+  // across the cloud (a grazing view, a gradient) is no irregularity of the sampling.
+  std::vector<double> ratio(n, -1);
+  internal::parallel_for(n, execution, [&](std::size_t p) {
+    if (!std::isfinite(nearest[p]))
+      return;
+    double around = 0;
+    for (Point_id q : graph.neighbors(static_cast<Point_id>(p)))
+      around += nearest[q];
+    if (around > 0)
+      ratio[p] = nearest[p] * double(graph.neighbors(static_cast<Point_id>(p)).size()) / around;
+  });
   double sum = 0, squares = 0;
   std::size_t count = 0;
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (Point_id q : graph.neighbors(static_cast<Point_id>(p)))
-      nearest = std::min(nearest, internal::distance(points[p], points[q]));
-    if (std::isfinite(nearest)) {
-      sum += nearest;
-      squares += nearest * nearest;
+  for (double r : ratio)
+    if (r >= 0) {
+      sum += r;
+      squares += r * r;
       ++count;
     }
-  }
   if (count == 0 || sum == 0)
     return 0;
   const double mean = sum / double(count);

@@ -113,7 +113,7 @@ struct Detection_options
   /// Any other loop is a hole when its empty radius is at least this factor x the sampling
   /// irregularity x the local spacing (the mean r_p of its vertices); below, it surrounds no
   /// gap wider than the sampling's own, or it is a sliver. Random sampling (irregularity about
-  /// 0.5) leaves empty circles of about one r_p, a mesh's vertices (about 0.15) much smaller.
+  /// 0.5) leaves empty circles of about one r_p, a mesh's vertices (about 0.1) much smaller.
   double min_hole_radius_factor = 2.5;
   /// `combined`: a minimal 1-cycle no boundary loop is near is a hole without a rim (a fully
   /// sampled handle) when its empty radius is at least this many local spacings; narrower ones
@@ -124,8 +124,8 @@ struct Detection_options
   Chain_rule chain_rule = Chain_rule::chain_cover;
   /// `chain_cover`: every path of the greedy cover with at least this factor x the sampling
   /// irregularity (at least 1) x the loop-length rule's minimum of vertices. Noise strands grow
-  /// with the irregularity (uniform random sampling about 0.45: 2.3 x the minimum; range scans
-  /// about 0.18: 0.9 x).
+  /// with the irregularity (uniform random sampling about 0.5: 2.5 x the minimum; range scans
+  /// about 0.08: 1 x).
   double chain_cover_factor = 5;
   /// `longest_path`: a component's longest path, when it has at least this many times the
   /// loop-length rule's minimum of vertices.
@@ -139,12 +139,12 @@ struct Detection_options
   /// points wide). 1.75 chosen on issue 12's choose half (2 before: the farther candidates of
   /// random sampling are mostly chance gaps inside the surface). 0: the vertices alone.
   double rim_band_factor = 1.75;
-  /// Below this sampling irregularity the sampling is structured (range scans about 0.18, a
-  /// mesh's vertices 0.15; a jittered grid 0.3, uniform random 0.5): a candidate is missing
-  /// data, not a chance gap, and every candidate at structured_link_threshold linked to the
-  /// reported boundary through such candidates within epsilon is a boundary point too (a scan
-  /// border on a grazing stretch, a small hole that closes no loop). 0: off (before issue 12's
-  /// stop 19).
+  /// Below this sampling irregularity the sampling is structured (range scans and scan lines
+  /// 0.02-0.16, a mesh's vertices 0.1; a jittered grid 0.35, uniform random 0.5): a candidate
+  /// is missing data, not a chance gap, and every candidate at structured_link_threshold linked
+  /// to the reported boundary through such candidates within epsilon is a boundary point too
+  /// (a scan border on a grazing stretch, a small hole that closes no loop). 0: off (before
+  /// issue 12's stop 19).
   double structured_sampling_irregularity = 0.25;
   /// On structured sampling, the lower threshold of a hysteresis (Canny's edge linking): a
   /// point that passes the candidate test at it (its probability and its two max-angle

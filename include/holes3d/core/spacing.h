@@ -12,11 +12,15 @@ namespace holes3d {
 /// \throws std::invalid_argument if there are fewer than 2 points.
 double median_nearest_neighbor_spacing(const Point_coordinates& points);
 
-/// The coefficient of variation of the distance from each point to its nearest neighbour in
-/// `graph` (points without neighbours skipped; 0 when none has one): about 0.15 for a mesh's
-/// vertices, 0.3 for a jittered grid, 0.5 for uniform random sampling.
+/// How irregular the sampling is, whatever its density does across the cloud: the coefficient
+/// of variation, over the points with neighbours in `graph`, of the distance to the nearest one
+/// divided by the mean of the same distance over the point's neighbours. About 0.5 for uniform
+/// random sampling, 0.35 for a jittered grid, 0.08-0.1 for range scans and a mesh's vertices,
+/// 0 for a regular grid; a spacing that grows across the cloud (a grazing view, a density
+/// gradient) leaves it unchanged. 0 when no point has a neighbour at a distance.
 /// \throws std::invalid_argument if the graph is not on `points`.
-double sampling_irregularity(const Point_coordinates& points, const Neighborhood_graph& graph);
+double sampling_irregularity(const Point_coordinates& points, const Neighborhood_graph& graph,
+                             Execution execution = Execution::sequential);
 
 } // namespace holes3d
 
