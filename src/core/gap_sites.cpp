@@ -5,6 +5,8 @@
 
 #include "parallel_for.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <tuple>
 #include <utility>
@@ -23,6 +25,24 @@ bool usable(const Vector_3& normal)
   return length > 0 && std::isfinite(length);
 }
 
+/// Calls f(x, y, d) for each point of `near` whose projection on p's tangent plane lies at
+/// (x, y), d = |(x, y)| in (0, 2r) from p: the points that block some disc of radius r
+/// touching p. A point on p or on its normal line has no direction; one beyond 2r meets no such
+/// disc.
+template <class F>
+void for_each_blocking(const Point_coordinates& points, const std::vector<Point_id>& near,
+                       const Tangent_frame& plane, Point_id p, double r, F f)
+{
+  for (Point_id q : near) {
+    const Vector_3 d = {points[q][0] - points[p][0], points[q][1] - points[p][1],
+                        points[q][2] - points[p][2]};
+    const double x = dot(d, plane.u), y = dot(d, plane.v);
+    const double length = std::sqrt(x * x + y * y);
+    if (length > 0 && length < 2 * r)
+      f(x, y, length);
+  }
+}
+
 /// The middle directions (angles in the tangent plane) of the arcs of directions theta in
 /// which a disc of radius r touching p holds no projected point of `near`; {} when every
 /// direction is blocked, and no direction at all (a lone point) as a single NaN. A point at
@@ -33,20 +53,13 @@ std::vector<double> free_directions(const Point_coordinates& points,
                                     Point_id p, double r)
 {
   std::vector<std::pair<double, double>> arcs;
-  for (Point_id q : near) {
-    const Vector_3 d = {points[q][0] - points[p][0], points[q][1] - points[p][1],
-                        points[q][2] - points[p][2]};
-    const double x = dot(d, plane.u), y = dot(d, plane.v);
-    const double length = std::sqrt(x * x + y * y);
-    // A point on p or on its normal line has no direction; one beyond 2r meets no such disc.
-    if (!(length > 0) || length >= 2 * r)
-      continue;
+  for_each_blocking(points, near, plane, p, r, [&](double x, double y, double length) {
     const double half_width = std::acos(length / (2 * r));
     double start = std::atan2(y, x) - half_width;
     if (start < 0)
       start += 2 * pi;
     arcs.emplace_back(start, start + 2 * half_width);
-  }
+  });
   if (arcs.empty())
     return {std::nan("")};
   std::sort(arcs.begin(), arcs.end());
@@ -69,6 +82,49 @@ std::vector<double> free_directions(const Point_coordinates& points,
   return directions;
 }
 
+/// A blocking point's direction from p and the half width h of the directions it blocks.
+struct Blocked_arc
+{
+  double order;                ///< increases with the angle, 0 to 4 from +x
+  double cos_angle, sin_angle; ///< the direction
+  double cos_half, sin_half;   ///< cos h = d / 2r and sin h
+  bool operator<(const Blocked_arc& other) const { return order < other.order; }
+};
+
+/// Whether every disc of radius r touching p is blocked, shown without trigonometry: when each
+/// angular gap between consecutive blocking points is narrower than the half widths at its two
+/// ends (by a margin far above rounding), their arcs overlap all round. A false answer decides
+/// nothing: free_directions then looks at every arc. `arcs` is scratch.
+bool blocked_all_round(const Point_coordinates& points, const std::vector<Point_id>& near,
+                       const Tangent_frame& plane, Point_id p, double r,
+                       std::vector<Blocked_arc>& arcs)
+{
+  arcs.clear();
+  for_each_blocking(points, near, plane, p, r, [&](double x, double y, double length) {
+    // The "diamond angle": monotone in the angle, as atan2 is.
+    const double order = y >= 0 ? (x >= 0 ? y / (x + y) : 1 - x / (y - x))
+                                : (x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y));
+    const double cos_half = length / (2 * r);
+    arcs.push_back({order, x / length, y / length, cos_half, std::sqrt(1 - cos_half * cos_half)});
+  });
+  if (arcs.size() < 3)
+    return false;
+  std::sort(arcs.begin(), arcs.end());
+  constexpr double margin = 1e-6;
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    const Blocked_arc& a = arcs[i];
+    const Blocked_arc& b = arcs[(i + 1) % arcs.size()];
+    // The gap from a to b is below pi (positive cross product) and its cosine above that of
+    // h_a + h_b (below pi too): the two arcs overlap across it.
+    const double cross = a.cos_angle * b.sin_angle - a.sin_angle * b.cos_angle;
+    const double cosine = a.cos_angle * b.cos_angle + a.sin_angle * b.sin_angle;
+    const double cos_sum = a.cos_half * b.cos_half - a.sin_half * b.sin_half;
+    if (!(cross > 0) || !(cosine > cos_sum + margin))
+      return false;
+  }
+  return true;
+}
+
 } // namespace
 
 Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& complex,
@@ -80,6 +136,7 @@ Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& comp
   std::vector<std::vector<Gap_site>> found((n + block - 1) / block);
   internal::parallel_for(found.size(), execution, [&](std::size_t b) {
     std::vector<Point_id> near;
+    std::vector<Blocked_arc> arcs;
     for (std::size_t p = b * block; p < std::min(n, (b + 1) * block); ++p) {
       const auto id = static_cast<Point_id>(p);
       const double r = radius[p];
@@ -91,7 +148,8 @@ Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& comp
       const Tangent_frame plane = make_tangent_frame(normals[p]);
       const auto neighbors = complex.neighbors(id);
       near.assign(neighbors.begin(), neighbors.end());
-      if (free_directions(points, near, plane, id, r).empty())
+      if (blocked_all_round(points, near, plane, id, r, arcs) ||
+          free_directions(points, near, plane, id, r).empty())
         continue;
       // The disc may be wider than the neighbours reach (2r > epsilon): theirs may fall in it.
       for (Point_id q : neighbors)
@@ -100,6 +158,8 @@ Gap_sites::Gap_sites(const Point_coordinates& points, const Rips_complex_2& comp
             near.push_back(w);
       std::sort(near.begin(), near.end());
       near.erase(std::unique(near.begin(), near.end()), near.end());
+      if (blocked_all_round(points, near, plane, id, r, arcs))
+        continue;
       for (double theta : free_directions(points, near, plane, id, r)) {
         Gap_site site{id, points[p], points[p]};
         if (!std::isnan(theta))
