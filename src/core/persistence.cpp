@@ -43,7 +43,7 @@ constexpr Point_id no_apex = std::numeric_limits<Point_id>::max();
 /// Section 3.2: union-find in filtration order. Returns 1 for positive edges, 0 for forest edges.
 std::vector<char> classify_edges(const Rips_complex_2& complex, Persistence& result)
 {
-  const std::vector<Rips_edge>& edges = complex.edges();
+  const auto& edges = complex.edges();
   std::vector<char> positive(edges.size(), 0);
   internal::Disjoint_sets<Point_id> components(complex.number_of_vertices());
   for (std::size_t e = 0; e < edges.size(); ++e) {

@@ -65,12 +65,12 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
 
   Rips_complex_2 complex;
   complex.epsilon_ = epsilon;
-  std::vector<Rips_edge>& edges = complex.edges_;
+  auto& edges = complex.edges_;
   edges.resize(upper[n]);
   // Each edge holds its row slot in place of v while sorted: within a row the slots follow v,
   // so (length, u, slot) is the order of (length, u, v), and the slot then gives v and the
   // edge's rank without a search. Slots fit a Point_id: edges are fewer than 32-bit ids name.
-  std::vector<Point_id> upper_end(upper[n]); // the v of each edge, in row order
+  internal::Uninitialized_vector<Point_id> upper_end(upper[n]); // the v of each edge, in row order
   internal::parallel_for(n, execution, [&](std::size_t u) {
     std::size_t slot = upper[u];
     for (Point_id v : graph.neighbors(static_cast<Point_id>(u)))
@@ -84,7 +84,7 @@ Rips_complex_2 build_rips_complex_2(const Point_coordinates& points,
   internal::parallel_sort(edges.begin(), edges.end(), Filtration_less(), execution);
 
   // rank: the row slot of edge {u, v}, u < v, to its edge id.
-  std::vector<Edge_id> rank(edges.size());
+  internal::Uninitialized_vector<Edge_id> rank(edges.size());
   internal::parallel_for(edges.size(), execution, [&](std::size_t e) {
     const Point_id slot = edges[e].v;
     rank[slot] = static_cast<Edge_id>(e);

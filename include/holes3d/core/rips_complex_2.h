@@ -5,6 +5,7 @@
 
 #include <holes3d/core/neighborhood_graph.h>
 #include <holes3d/core/types.h>
+#include <holes3d/internal/uninitialized_vector.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -65,7 +66,7 @@ public:
   /// The pairs within epsilon.
   std::size_t number_of_edges() const { return edges_.size(); }
   /// Edges in filtration order: edges()[e] is edge e.
-  const std::vector<Rips_edge>& edges() const { return edges_; }
+  const internal::Uninitialized_vector<Rips_edge>& edges() const { return edges_; }
 
   /// The neighbours of p in the complex, sorted by id, and the ids of the connecting edges.
   Id_range<Point_id> neighbors(Point_id p) const
@@ -106,10 +107,10 @@ public:
 
 private:
   double epsilon_ = 0;
-  std::vector<Rips_edge> edges_;
+  internal::Uninitialized_vector<Rips_edge> edges_;
   std::vector<std::size_t> offsets_;
-  std::vector<Point_id> adjacent_;
-  std::vector<Edge_id> incident_;
+  internal::Uninitialized_vector<Point_id> adjacent_;
+  internal::Uninitialized_vector<Edge_id> incident_;
 };
 
 /// The Rips 2-skeleton at `epsilon`: the edges of `graph` not longer than epsilon.
