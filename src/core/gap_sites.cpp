@@ -6,7 +6,6 @@
 #include "parallel_for.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <tuple>
 #include <utility>

@@ -17,6 +17,8 @@ namespace holes3d::internal {
 template <class T>
 struct Default_init_allocator : std::allocator<T>
 {
+  static_assert(std::is_trivially_default_constructible_v<T>,
+                "left unwritten, only a plain value is safe to fill later");
   template <class U>
   struct rebind
   {
