@@ -127,7 +127,8 @@ TEST_CASE("sampling_irregularity: regular, graded and random sampling", "[evalua
   };
   CHECK(irregularity(Grid_scene(30, 30, {}).points()) == Approx(0).margin(1e-6));
   // Scan lines 2 apart whose rays spread by 3 % a step (0.5 to 1.6): the nearest distances
-  // vary by a third about their mean across the cloud, the sampling is as regular as the grid.
+  // vary by a third about their mean across the cloud, yet locally the sampling is nearly as
+  // regular as the grid.
   Point_coordinates graded;
   for (int line = 0; line < 20; ++line) {
     double x = 0;

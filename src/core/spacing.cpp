@@ -75,11 +75,12 @@ double sampling_irregularity(const Point_coordinates& points, const Neighborhood
   internal::parallel_for(n, execution, [&](std::size_t p) {
     if (!std::isfinite(nearest[p]))
       return;
+    const Id_range<Point_id> row = graph.neighbors(static_cast<Point_id>(p));
     double around = 0;
-    for (Point_id q : graph.neighbors(static_cast<Point_id>(p)))
+    for (Point_id q : row)
       around += nearest[q];
     if (around > 0)
-      ratio[p] = nearest[p] * double(graph.neighbors(static_cast<Point_id>(p)).size()) / around;
+      ratio[p] = nearest[p] * double(row.size()) / around;
   });
   double sum = 0, squares = 0;
   std::size_t count = 0;
