@@ -1,9 +1,13 @@
 // Breadth-first loop search and loop extraction (thesis "Boundary Loop Extraction") on
 // hand-built boundary graphs: rings with dangling trees, acyclic components, isolated points;
-// the chains and notches of borders that close no hole.
+// the chains and notches of borders that close no hole, and which chains are open outer
+// borders.
+#include "../src/core/open_borders.h"
+
 #include <holes3d/core/border_chains.h>
 #include <holes3d/core/boundary_graph.h>
 #include <holes3d/core/loop_extraction.h>
+#include <holes3d/core/neighborhood_graph.h>
 
 #include <catch2/catch.hpp>
 
@@ -284,4 +288,59 @@ TEST_CASE("is_border_notch: a short loop on a long border's component, not a rim
   const std::vector<Point_id> half_rim = {50, 51, 52, 53, 54};
   CHECK_FALSE(is_border_notch(half_rim, components, 0.1));
   CHECK_FALSE(is_border_notch(border, components, 0.1));
+}
+
+TEST_CASE("open_outer_borders: a border's chain away from the loops, the longest of its "
+          "component; not a strand inside the surface",
+          "[loops]")
+{
+  // A 40 x 40 grid, spacing 1, in the plane z = 0: its edge y = 0 has no data beyond it.
+  Point_coordinates points;
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x)
+      points.push_back({double(x), double(y), 0.0});
+  const auto id = [](int x, int y) { return static_cast<Point_id>(40 * y + x); };
+  Neighborhood_options options;
+  options.epsilon = 2.5;
+  const Neighborhood neighborhood = build_neighborhood(points, options);
+  const Normal_vectors normals(points.size(), {0.0, 0.0, 1.0});
+  const auto row = [&](int y, int first, int last) {
+    std::vector<Point_id> chain;
+    for (int x = first; x <= last; ++x)
+      chain.push_back(id(x, y));
+    return chain;
+  };
+  const std::vector<Point_id> border = row(0, 5, 30), short_border = row(0, 33, 37);
+  const std::vector<Point_id> inside = row(20, 5, 30);
+  // Edges along each chain; the border's pieces joined through 31 and 32 into one component.
+  std::vector<Edge> edges;
+  for (const std::vector<Point_id>* chain : {&border, &short_border, &inside})
+    for (std::size_t i = 1; i < chain->size(); ++i)
+      edges.emplace_back((*chain)[i - 1], (*chain)[i]);
+  edges.emplace_back(id(30, 0), id(31, 0));
+  edges.emplace_back(id(31, 0), id(32, 0));
+  edges.emplace_back(id(32, 0), id(33, 0));
+  const Boundary_components components(make_graph(points.size(), edges));
+  const std::vector<std::vector<Point_id>> chains = {inside, short_border, border};
+
+  const auto borders = [&](const std::vector<Detected_loop>& loops, std::size_t minimum) {
+    return internal::open_outer_borders(chains, loops, points, neighborhood.graph, normals, 2.5,
+                                        components, minimum);
+  };
+  // The strand inside sees no empty sector; of the border's component, the longer chain.
+  CHECK(borders({}, 3) == std::vector<std::vector<Point_id>>{border});
+  CHECK(borders({}, 27).empty());
+  // With only the short piece on its component, it is the border.
+  const Boundary_components apart(make_graph(points.size(), {{id(33, 0), id(34, 0)}}));
+  CHECK(internal::open_outer_borders({short_border}, {}, points, neighborhood.graph, normals, 2.5,
+                                     apart, 3) == std::vector<std::vector<Point_id>>{short_border});
+
+  // A loop through the border's row: the chain runs beside it, a strand of its band.
+  Detected_loop loop;
+  loop.type = Loop_type::outer;
+  loop.search = Loop_boundary{row(1, 0, 39), {}};
+  CHECK(borders({loop}, 3).empty());
+  // A loop beside a fifth of it or less leaves it a border.
+  loop.search = Loop_boundary{row(2, 0, 5), {}};
+  CHECK(borders({loop}, 3) == std::vector<std::vector<Point_id>>{border});
 }

@@ -39,6 +39,15 @@ py::dict seconds_dict(const Stage_seconds& stages, double total)
 
 namespace {
 
+/// One read-only array per chain, each keeping `owner` alive.
+py::list chain_views(const std::vector<std::vector<Point_id>>& chains, py::handle owner)
+{
+  py::list views;
+  for (const std::vector<Point_id>& chain : chains)
+    views.append(read_only_view(chain, owner));
+  return views;
+}
+
 std::string loop_repr(const Detected_loop& loop)
 {
   const Loop_boundary& boundary = loop.boundary();
@@ -412,13 +421,18 @@ void bind_detection(py::module_& m)
       .def_property_readonly(
           "open_chains",
           [detection_of](py::object self) {
-            py::list chains;
-            for (const std::vector<Point_id>& chain : detection_of(self).open_chains)
-              chains.append(read_only_view(chain, self));
-            return chains;
+            return chain_views(detection_of(self).open_chains, self);
           },
           "List of uint32 arrays: boundary chains that close no loop (their points are "
           "boundary points).")
+      .def_property_readonly(
+          "open_outer_borders",
+          [detection_of](py::object self) {
+            return chain_views(detection_of(self).open_outer_borders, self);
+          },
+          "List of uint32 arrays: the open chains that are outer borders no loop closes (a "
+          "scan's silhouette broken along a grazing stretch), the lines after the loops in "
+          "loops.txt (type outer).")
       .def_property_readonly(
           "normals",
           [detection_of](py::object self) {

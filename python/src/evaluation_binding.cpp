@@ -30,9 +30,7 @@ Detection_files detection_files(const Detection& detection, std::size_t point_co
                                 " points, but the cloud has " + std::to_string(point_count));
   Detection_files files;
   files.boundary = detection.per_point.boundary_points;
-  files.loops.emplace();
-  for (const Detected_loop& loop : detection.loops)
-    files.loops->push_back({loop.type, loop.boundary().vertices});
+  files.loops = loops_file_lines(detection);
   return files;
 }
 

@@ -46,8 +46,10 @@ def read_lines(path):
 
 
 def loops_lines(detection):
-    """loops.txt as holes3d detect writes it."""
-    return [" ".join([loop.type] + [str(p) for p in loop.vertices]) for loop in detection.loops]
+    """loops.txt as holes3d detect writes it: the loops, then the open outer borders."""
+    return ([" ".join([loop.type] + [str(p) for p in loop.vertices]) for loop in detection.loops]
+            + [" ".join(["outer"] + [str(p) for p in border])
+               for border in detection.open_outer_borders])
 
 
 def jittered_grid(n, seed=1):

@@ -109,6 +109,25 @@ def test_betti_gives_the_command_lines_numbers(cli, name):
     assert list(betti.seconds) == ["order", "neighborhood", "rips", "persistence", "total"]
 
 
+def test_open_outer_borders_as_the_command_line_writes_and_scores_them(cli, tmp_path):
+    # A plate whose silhouette grazes the view: its border breaks and closes no loop there.
+    cloud = tmp_path / "grazing.ply"
+    run_cli(cli, "generate", "plate_drilled_scan", "--seed", "11", "--view-angle", "25",
+            "--out", str(cloud), "--quiet")
+    summary, report, loops, _ = cli_detect(cli, str(cloud), tmp_path / "detected")
+    points, _ = holes3d.read_point_cloud(str(cloud))
+    detection = holes3d.detect(points)
+
+    assert len(detection.open_outer_borders) == summary["open_outer_borders"] >= 1
+    assert [b.tolist() for b in detection.open_outer_borders] == report["open_outer_borders"]
+    assert loops_lines(detection) == loops
+    gt = str(tmp_path / "grazing.gt.json")
+    from_files = holes3d.evaluate(gt, str(tmp_path / "detected"))
+    from_detection = holes3d.evaluate(gt, detection)
+    assert from_detection["holes"] == from_files["holes"]
+    assert from_detection["closure"] == from_files["closure"]
+
+
 def test_betti_of_the_plane_with_three_holes(plane):
     # data/README.md: one sheet, one 1-cycle per hole.
     betti = holes3d.betti(plane)

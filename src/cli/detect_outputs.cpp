@@ -50,7 +50,8 @@ const std::vector<Output_file_description>& detect_output_files()
        }},
       {loops_file_name,
        "one loop per line: 'TYPE i1 i2 ...' in loop order; TYPE outer (the border of\n"
-       "                the scan), physical, surface or unknown (see --surface-rule)",
+       "                the scan), physical, surface or unknown (see --surface-rule); then the\n"
+       "                open outer borders (borders that close no loop), type outer",
        [](const Run_record&, const Point_coordinates&, const Detection& detection) {
          return loops_text(detection);
        }},
@@ -87,9 +88,9 @@ std::string boundary_text(const Detection& detection)
 std::string loops_text(const Detection& detection)
 {
   std::string text;
-  for (const Detected_loop& loop : detection.loops) {
-    text += to_string(loop.type);
-    for (Point_id p : loop.boundary().vertices) {
+  for (const tools::Scored_loop& line : tools::loops_file_lines(detection)) {
+    text += to_string(line.type);
+    for (Point_id p : line.vertices) {
       text += ' ';
       text += std::to_string(p);
     }
@@ -111,6 +112,7 @@ std::string report_json(const Run_record& record, const Detection& detection)
   for (std::size_t i = 0; i < detection.loops.size(); ++i)
     loops.push_back(loop_json(detection.loops[i], i));
   json["loops"] = std::move(loops);
+  json["open_outer_borders"] = detection.open_outer_borders;
   return json.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
@@ -135,10 +137,17 @@ std::string points_ply(const Point_coordinates& points, const Detection& detecti
   std::vector<std::uint8_t> on_boundary(points.size(), 0);
   for (Point_id p : per_point.boundary_points)
     on_boundary[p] = 1;
+  // The line of loops.txt a point is on: its loop's, else its open outer border's.
+  std::vector<std::int32_t> line = per_point.loop_of_point;
+  line.resize(points.size(), -1);
+  for (std::size_t i = 0; i < detection.open_outer_borders.size(); ++i)
+    for (Point_id p : detection.open_outer_borders[i])
+      if (line[p] < 0)
+        line[p] = static_cast<std::int32_t>(detection.loops.size() + i);
   for (std::size_t p = 0; p < points.size(); ++p) {
     const double probability =
         p < per_point.criteria.size() ? per_point.criteria[p].probability : 0.0;
-    const std::int32_t loop = p < per_point.loop_of_point.size() ? per_point.loop_of_point[p] : -1;
+    const std::int32_t loop = line[p];
     const bool candidate =
         p < per_point.candidates.is_candidate.size() && per_point.candidates.is_candidate[p] != 0;
     const Colour colour = loop >= 0

@@ -66,8 +66,11 @@ std::string detect_summary_text(const Run_record& record, const Detection& detec
        << "  boundary points   " << detection.per_point.boundary_points.size()
        << " reported (loops and their rim band), " << detection.per_point.candidates.ids.size()
        << " candidates\n"
-       << "  loops             " << detection.loops.size() << loops << "\n"
-       << "  written to        " << record.out << "\n"
+       << "  loops             " << detection.loops.size() << loops << "\n";
+  if (!detection.open_outer_borders.empty())
+    text << "  open borders      " << detection.open_outer_borders.size()
+         << " outer (close no loop; after the loops in loops.txt)\n";
+  text << "  written to        " << record.out << "\n"
        << "  time              " << seconds_text(record.seconds) << "\n";
   for (const std::string& warning : diagnostics.warnings)
     text << "  warning           " << warning << "\n";
@@ -89,6 +92,7 @@ std::string detect_json_line(const Run_record& record, const Detection& detectio
   for (Loop_type type : loop_types)
     types[to_string(type)] = counts[static_cast<std::size_t>(type)];
   json["loop_types"] = std::move(types);
+  json["open_outer_borders"] = detection.open_outer_borders.size();
   json["boundary_points"] = detection.per_point.boundary_points.size();
   json["warnings"] = detection.diagnostics.warnings.size();
   json["seconds"] = seconds_json(record.seconds);

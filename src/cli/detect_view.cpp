@@ -1,6 +1,8 @@
 #include "detect_view.h"
 #include "short_number.h"
 
+#include <holes3d/internal/vector_3.h>
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -29,6 +31,12 @@ View_scene detect_view_scene(const Point_coordinates& points, const Run_record& 
     const Loop_boundary& boundary = loop.boundary();
     scene.loops.push_back({loop.type, loop.rimless, boundary.vertices, boundary.metrics.length,
                            boundary.metrics.area});
+  }
+  for (const std::vector<Point_id>& border : detection.open_outer_borders) {
+    double length = 0;
+    for (std::size_t i = 1; i < border.size(); ++i)
+      length += internal::distance(points[border[i - 1]], points[border[i]]);
+    scene.loops.push_back({Loop_type::outer, false, border, length, 0, true});
   }
   scene.title = std::filesystem::path(record.cloud).filename().string();
   scene.facts = {

@@ -46,12 +46,9 @@ void evaluate_reference_mesh(const Evaluate_options& options)
   Stage_clock clock(untimed);
   const Detection detection = checked_detection(scene.points, nullptr, options.reference,
                                                 options.detection, Execution::parallel, clock);
-  std::vector<Scored_loop> loops;
-  for (const Detected_loop& loop : detection.loops)
-    loops.push_back({loop.type, loop.boundary().vertices});
   const Evaluation evaluation =
       evaluate_detection(scene.points, scene.ground_truth, detection.per_point.boundary_points,
-                         loops, options.evaluation);
+                         loops_file_lines(detection), options.evaluation);
   print(scene.ground_truth, evaluation, scene.warnings,
         {{"reference", options.reference},
          {"cloud_source",

@@ -18,10 +18,12 @@ struct View_loop
   Loop_type type = Loop_type::unknown;
   /// A hole with no rim in the cloud: shown in a colour of its own.
   bool rimless = false;
-  /// Point ids in loop order (the loop closes from the last back to the first).
+  /// Point ids in loop order (the loop closes from the last back to the first, unless open).
   std::vector<Point_id> vertices;
   double length = 0;
   double area = 0;
+  /// An open outer border: drawn from the first to the last vertex only.
+  bool open = false;
 };
 
 struct View_scene

@@ -99,7 +99,8 @@ Json scene_json(const View_scene& scene, std::size_t max_cloud_points)
     loops.push_back({{"kind", view::style_of(view::loop_kind(loop)).name},
                      {"length", loop.length},
                      {"area", loop.area},
-                     {"points", loop.vertices.size()}});
+                     {"points", loop.vertices.size()},
+                     {"open", loop.open}});
     loop_vertices.insert(loop_vertices.end(), loop.vertices.begin(), loop.vertices.end());
   }
 

@@ -90,10 +90,11 @@ void append_dots(std::string& svg, const Projection& project, const std::vector<
   svg += "\"/>\n";
 }
 
-std::string polyline_points(const Projection& project, const std::vector<Point_id>& vertices)
+std::string polyline_points(const Projection& project, const std::vector<Point_id>& vertices,
+                            bool open)
 {
   std::string points;
-  for (std::size_t i = 0; i <= vertices.size(); ++i) {
+  for (std::size_t i = 0; i < vertices.size() + (open ? 0 : 1); ++i) {
     const auto [x, y] = project(vertices[i % vertices.size()]); // closed: back to the first
     if (i > 0)
       points += ' ';
@@ -169,7 +170,7 @@ std::string view_svg(const View_scene& scene, std::size_t max_points)
       if ((loop.type == Loop_type::outer) != outer || loop.vertices.empty())
         continue;
       const view::Loop_kind_style& style = view::style_of(view::loop_kind(loop));
-      const std::string line = polyline_points(project, loop.vertices);
+      const std::string line = polyline_points(project, loop.vertices, loop.open);
       svg += "<g class=\"loop " + std::string(style.name) + "\"><title>loop " + count(i + 1) +
              ": " + style.name + ", " + count(loop.vertices.size()) + " points</title>\n";
       svg += "<polyline stroke=\"#ffffff\" stroke-width=\"5\" points=\"" + line + "\"/>\n";

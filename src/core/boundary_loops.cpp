@@ -56,6 +56,7 @@ Boundary_loops find_boundary_loops(const Point_coordinates& points,
   const Boundary_graph graph =
       build_boundary_graph(points, criteria, candidates, epsilon, options.graph);
   result.graph_edges = graph.edges().size();
+  result.minimum_loop_edges = graph.minimum_loop_edges();
   result.open_chains = border_chains(graph, options, irregularity);
   result.components = Boundary_components(graph);
 

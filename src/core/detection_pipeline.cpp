@@ -8,6 +8,8 @@
 #include <holes3d/core/spacing.h>
 #include <holes3d/core/spatial_order.h>
 
+#include <holes3d/internal/clamped_index.h>
+
 #include "boundary_loops.h"
 #include "boundary_points.h"
 #include "cycle_attachment.h"
@@ -15,11 +17,13 @@
 #include "loop_classification.h"
 #include "loop_grouping.h"
 #include "loop_judgement.h"
+#include "open_borders.h"
 #include "topological_holes.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -113,8 +117,9 @@ void restore_caller_ids(Detection& detection, const Spatial_order& order)
     for (std::optional<Loop_boundary>* boundary : {&loop.minimal, &loop.constricted, &loop.search})
       if (*boundary)
         order.rename((*boundary)->vertices);
-  for (std::vector<Point_id>& chain : detection.open_chains)
-    order.rename(chain);
+  for (auto* chains : {&detection.open_chains, &detection.open_outer_borders})
+    for (std::vector<Point_id>& chain : *chains)
+      order.rename(chain);
   Point_results& per_point = detection.per_point;
   per_point.normals = order.restore(per_point.normals);
   for (Boundary_criteria& criteria : per_point.criteria)
@@ -177,6 +182,9 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
                              spacing, epsilon, diagnostics.sampling_irregularity, options,
                              execution);
   std::size_t broken_chains = 0;
+  std::vector<std::vector<Point_id>> border_paths;
+  Boundary_components border_components;
+  std::size_t border_minimum = 0;
   if (options.method == Detection_method::topological) {
     if (!clock.start("metrics", 0.85))
       return cancelled(detection, clock);
@@ -190,6 +198,12 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
     diagnostics.boundary_graph_edges = found.graph_edges;
     diagnostics.searches = found.searches;
     detection.open_chains = std::move(found.open_chains);
+    // The notches the grouping and the attachment append below are loops' slivers, not borders.
+    border_paths = detection.open_chains;
+    border_components = found.components;
+    border_minimum = internal::clamped_index(
+        std::ceil(options.open_chain_factor * double(found.minimum_loop_edges)),
+        std::numeric_limits<Point_id>::max());
     detection.loops =
         internal::group_boundary_loops(found.loops, judge, points.size(), found.components,
                                        options.notch_fraction, detection.open_chains);
@@ -206,6 +220,9 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
   internal::classify_loops(detection.loops, points, per_point.normals, per_point.candidates,
                            options, judge);
   internal::order_loops(detection.loops, order);
+  detection.open_outer_borders =
+      internal::open_outer_borders(border_paths, detection.loops, points, neighborhood.graph,
+                                   per_point.normals, epsilon, border_components, border_minimum);
   per_point.loop_of_point = internal::loop_of_each_point(detection.loops, points.size());
   per_point.boundary_points = internal::reported_boundary_points(
       detection.loops, detection.open_chains, points, neighborhood.graph, per_point.candidates,

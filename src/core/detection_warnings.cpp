@@ -50,6 +50,12 @@ std::vector<std::string> detection_warnings(const Detection& detection,
   if (broken_chains > 0)
     warnings.push_back(count_of(broken_chains, "boundary chain closes", "boundary chains close") +
                        " no loop (a broken border): reported as boundary points, not as holes");
+  if (!detection.open_outer_borders.empty())
+    warnings.push_back(count_of(detection.open_outer_borders.size(),
+                                "open chain is reported as an outer border",
+                                "open chains are reported as outer borders") +
+                       " (a border that closes no loop; loops.txt lists them, type outer, after "
+                       "the loops)");
   for (std::size_t h = 0; h < detection.loops.size(); ++h) {
     const Detected_loop& loop = detection.loops[h];
     if (!loop.boundary().metrics.closed)

@@ -12,8 +12,8 @@
 namespace holes3d::internal {
 
 /// Points without a neighbour within epsilon, a cloud in several pieces, `broken_chains` open
-/// boundary chains of broken borders, loops whose boundary is open, holes whose type is unknown.
-/// Reads `detection`'s loops and diagnostics.
+/// boundary chains of broken borders, the open outer borders, loops whose boundary is open, holes
+/// whose type is unknown. Reads `detection`'s loops and diagnostics.
 std::vector<std::string> detection_warnings(const Detection& detection,
                                             const Point_coordinates& points,
                                             const Neighborhood_graph& graph,

@@ -302,7 +302,7 @@ if len(loops) < min_loops:
     problems.append("%d loops, expected at least %d" % (len(loops), min_loops))
 report = json.load(open(os.path.join(out, "report.json")))
 keys = ["cloud", "points", "threads", "normals", "default_radius", "options", "diagnostics",
-        "seconds", "loops"]
+        "seconds", "loops", "open_outer_borders"]
 problems += ["report.json: no " + k for k in keys if k not in report]
 # Every field the structs document (Detection_options, Detection_diagnostics, Loop_metrics).
 option_keys = ["neighborhood", "criteria", "threshold", "graph", "method", "boundary",
@@ -321,8 +321,12 @@ if not problems:
     problems += ["report.json: no diagnostics." + k for k in diagnostic_keys
                  if k not in report["diagnostics"]]
 if not problems:
-    if report["points"] != n or len(report["loops"]) != len(loops):
+    borders = report["open_outer_borders"]
+    if report["points"] != n or len(report["loops"]) + len(borders) != len(loops):
         problems.append("report.json: points or loops do not match")
+    # The open outer borders follow the loops in loops.txt.
+    elif [("outer", b) for b in borders] != loops[len(report["loops"]):]:
+        problems.append("report.json: open_outer_borders are not loops.txt's last lines")
     if report["diagnostics"]["boundary_points"] != len(boundary):
         problems.append("report.json: boundary_points")
     for entry, (kind, ids) in zip(report["loops"], loops):
@@ -365,9 +369,10 @@ else:
         problems.append("points.ply: a loop id names a point not on that loop")
 if line.get("command") != "detect" or line.get("out") != out or line.get("points") != n:
     problems.append("JSON line: " + json.dumps(line)[:200])
-elif line.get("loops") != len(loops) or line.get("boundary_points") != len(boundary):
+elif (line.get("loops") + line.get("open_outer_borders") != len(loops)
+      or line.get("boundary_points") != len(boundary)):
     problems.append("JSON line counts: " + json.dumps(line)[:200])
-elif sum(line["loop_types"].values()) != len(loops):
+elif sum(line["loop_types"].values()) != line["loops"]:
     problems.append("JSON line loop_types: " + json.dumps(line["loop_types"]))
 print("; ".join(problems) or "ok")
 PY
@@ -911,6 +916,22 @@ if [ -n "$data_dir" ]; then
     else
       fail "bundled example: detect" "$check $(tail -n 1 "$tmp/out")"
     fi
+  fi
+fi
+
+# --- A scan whose border breaks where the plate's silhouette grazes the view: the border's
+# chains come out as open outer borders, after the loops, and every file agrees on them.
+run generate plate_drilled_scan --seed 11 --view-angle 25 --out "$in/grazing.ply" -q
+run detect "$in/grazing.ply" --out "$in/grazing.holes"
+if [ "$rc" -ne 0 ]; then
+  fail "detect: open outer borders" "rc $rc: $(head -c 300 "$tmp/err")"
+else
+  check=$(check_detect_dir "$in/grazing.holes" 12000 "$(tail -n 1 "$tmp/out")" 2)
+  if [ "$check" = ok ] && [ "$(json_field open_outer_borders)" -ge 1 ] &&
+    grep -q '"open":true' "$in/grazing.holes/view.html"; then
+    pass "detect: a broken border is listed as open outer borders, in every file"
+  else
+    fail "detect: open outer borders" "$check $(tail -n 1 "$tmp/out")"
   fi
 fi
 

@@ -98,6 +98,16 @@ std::vector<Point_id> read_boundary_file(const std::string& path, std::size_t po
   return ids;
 }
 
+std::vector<Scored_loop> loops_file_lines(const Detection& detection)
+{
+  std::vector<Scored_loop> lines;
+  for (const Detected_loop& loop : detection.loops)
+    lines.push_back({loop.type, loop.boundary().vertices});
+  for (const std::vector<Point_id>& border : detection.open_outer_borders)
+    lines.push_back({Loop_type::outer, border});
+  return lines;
+}
+
 std::vector<Scored_loop> read_loops_file(const std::string& path, std::size_t point_count,
                                          std::vector<std::string>& warnings)
 {

@@ -115,6 +115,10 @@ struct Detection
   /// Boundary chains that close no loop (see Detection_options::chain_rule) and notches of
   /// longer borders (see notch_fraction): their vertices are boundary points, not loops.
   std::vector<std::vector<Point_id>> open_chains;
+  /// The open chains that are outer borders no loop closes (a scan's silhouette broken along a
+  /// grazing or folded stretch; see doc/design.md "Open outer borders"), in open_chains' order:
+  /// reported as open borders of type outer. loops.txt lists them after the loops.
+  std::vector<std::vector<Point_id>> open_outer_borders;
   /// Normals, probabilities, candidates, boundary points, loop of each point.
   Point_results per_point;
   /// Scale, Betti numbers, counts, seconds, warnings.

@@ -128,7 +128,9 @@ struct Detection_options
   /// about 0.08: 1 x).
   double chain_cover_factor = 5;
   /// `longest_path`: a component's longest path, when it has at least this many times the
-  /// loop-length rule's minimum of vertices.
+  /// loop-length rule's minimum of vertices. Under either rule, the shortest open chain that
+  /// is reported as an outer border (Detection::open_outer_borders): shorter pieces of a
+  /// broken border stay boundary points.
   double open_chain_factor = 8;
   /// A candidate hole lying mostly on a boundary-graph component with more than 1 /
   /// notch_fraction times its vertices is a notch of a longer border (is_border_notch): no

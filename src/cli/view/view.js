@@ -155,11 +155,13 @@
       const count = loop.points;
       const vertices = loopPositions.subarray(3 * first, 3 * (first + count));
       first += count;
-      const closed = new Float32Array(3 * count + 3);
-      closed.set(vertices);
-      closed.set(vertices.subarray(0, 3), 3 * count);
+      // Back to the first vertex, unless the border is open.
+      const positions = new Float32Array(3 * count + (loop.open ? 0 : 3));
+      positions.set(vertices);
+      if (!loop.open)
+        positions.set(vertices.subarray(0, 3), 3 * count);
       const geometry = new THREE.LineGeometry();
-      geometry.setPositions(closed);
+      geometry.setPositions(positions);
       const make = (colour, width, order) => {
         const material = new THREE.LineMaterial({
           color: new THREE.Color(colour).getHex(), linewidth: width, depthTest: false,

@@ -4,6 +4,7 @@
 #ifndef HOLES3D_TOOLS_DETECTION_FILES_H
 #define HOLES3D_TOOLS_DETECTION_FILES_H
 
+#include <holes3d/core/detection.h>
 #include <holes3d/core/types.h>
 #include <holes3d/tools/evaluation.h>
 
@@ -17,6 +18,10 @@ namespace holes3d::tools {
 /// The names holes3d detect gives them in its output directory.
 constexpr const char* boundary_file_name = "boundary.txt";
 constexpr const char* loops_file_name = "loops.txt";
+
+/// The lines holes3d detect writes to loops.txt for `detection`: each loop's reported boundary
+/// in loop order, then each open outer border (type outer).
+std::vector<Scored_loop> loops_file_lines(const Detection& detection);
 
 /// The indices of a boundary file, ascending, duplicates removed (and reported in `warnings`).
 /// \throws holes3d::Input_error naming the file and line of a token that is not an integer
