@@ -592,6 +592,13 @@ TEST_CASE("detect_holes_in_coordinates: given normals, progress, and bad options
   Detection_options no_k;
   no_k.neighborhood.k = 0;
   CHECK_THROWS_AS(detect_holes_in_coordinates(points, no_k), std::invalid_argument);
+  // Too few points: a message, not a sort of nothing (the fuzzer's 0-point input).
+  CHECK_THROWS_WITH(detect_holes_in_coordinates(Point_coordinates{}),
+                    "detect_holes: needs at least 2 points, got 0");
+  CHECK_THROWS_WITH(detect_holes_in_coordinates(Point_coordinates{{1, 2, 3}}),
+                    "detect_holes: needs at least 2 points, got 1");
+  CHECK(Spatial_order(Point_coordinates{}).size() == 0);
+  CHECK(Spatial_order(Point_coordinates{{1, 2, 3}}).original(0) == 0);
 }
 
 TEST_CASE("detect_holes_in_coordinates: the one hole of a closed scan, which topology cannot see",

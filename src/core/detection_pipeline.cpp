@@ -62,6 +62,9 @@ Detection checked_start(const Point_coordinates& points, const Detection_options
                         const Normal_vectors* normals, const Spatial_order* order)
 {
   check_detection_options(options, "detect_holes");
+  if (points.size() < 2)
+    throw std::invalid_argument("detect_holes: needs at least 2 points, got " +
+                                std::to_string(points.size()));
   if (normals && normals->size() != points.size())
     throw std::invalid_argument("detect_holes: " + std::to_string(normals->size()) +
                                 " normals for " + std::to_string(points.size()) + " points");

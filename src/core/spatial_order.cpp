@@ -44,10 +44,12 @@ Spatial_order::Spatial_order(const Point_coordinates& points, Execution executio
         return std::tie(points[a], a) < std::tie(points[b], b);
       },
       execution);
-  CGAL::hilbert_sort(
-      order.begin(), order.end(),
-      CGAL::Spatial_sort_traits_adapter_3<Kernel, Point_map>(Point_map(copies.data())),
-      CGAL::Hilbert_sort_middle_policy());
+  // CGAL's sort reads the first point of the range: an empty one has none.
+  if (points.size() > 1)
+    CGAL::hilbert_sort(
+        order.begin(), order.end(),
+        CGAL::Spatial_sort_traits_adapter_3<Kernel, Point_map>(Point_map(copies.data())),
+        CGAL::Hilbert_sort_middle_policy());
   original_.assign(order.begin(), order.end());
 }
 

@@ -352,7 +352,7 @@
           const swatch = document.createElement('span');
           swatch.className = 'swatch';
           swatch.style.background = kind.colour;
-          type.append(swatch, document.createTextNode(kind.name));
+          type.append(swatch, document.createTextNode(kind.name + (loop.open ? ' (open)' : '')));
           type.title = kind.label;
           cell.append(type);
         } else {
