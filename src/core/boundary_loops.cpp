@@ -26,6 +26,13 @@ std::vector<Point_id> unique_in_order(const std::vector<Point_id>& ids, std::siz
   return result;
 }
 
+/// factor x the loop-length rule's minimum of a loop's edges, in vertices.
+std::size_t minimum_vertices(const Boundary_graph& graph, double factor)
+{
+  return clamped_index(std::ceil(factor * double(graph.minimum_loop_edges())),
+                       std::numeric_limits<Point_id>::max());
+}
+
 /// The paths of `graph` that close no loop, by options.chain_rule. A cover's chain is never
 /// shorter than the shortest loop the graph may close (a regular sampling, irregularity near 0,
 /// would otherwise keep every path).
@@ -35,8 +42,7 @@ border_chains(const Boundary_graph& graph, const Detection_options& options, dou
   const bool cover = options.chain_rule == Chain_rule::chain_cover;
   const double factor =
       cover ? std::max(1.0, options.chain_cover_factor * irregularity) : options.open_chain_factor;
-  const std::size_t vertices = clamped_index(std::ceil(factor * double(graph.minimum_loop_edges())),
-                                             std::numeric_limits<Point_id>::max());
+  const std::size_t vertices = minimum_vertices(graph, factor);
   return cover ? extract_chain_cover(graph, vertices) : extract_open_chains(graph, vertices);
 }
 
@@ -56,7 +62,7 @@ Boundary_loops find_boundary_loops(const Point_coordinates& points,
   const Boundary_graph graph =
       build_boundary_graph(points, criteria, candidates, epsilon, options.graph);
   result.graph_edges = graph.edges().size();
-  result.minimum_loop_edges = graph.minimum_loop_edges();
+  result.open_border_minimum = minimum_vertices(graph, options.open_chain_factor);
   result.open_chains = border_chains(graph, options, irregularity);
   result.components = Boundary_components(graph);
 

@@ -23,8 +23,9 @@ struct Boundary_loops
   /// The boundary graph's components (which border a loop or chain lies on).
   Boundary_components components;
   std::size_t graph_edges = 0;
-  /// The loop-length rule's minimum of a loop's edges (Boundary_graph::minimum_loop_edges).
-  std::size_t minimum_loop_edges = 0;
+  /// The fewest vertices of an open chain reported as an outer border
+  /// (Detection_options::open_chain_factor x the loop-length rule's minimum).
+  std::size_t open_border_minimum = 0;
   std::size_t searches = 0;
   /// False when the clock's callback cancelled the run.
   bool completed = false;

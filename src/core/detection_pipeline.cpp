@@ -8,8 +8,6 @@
 #include <holes3d/core/spacing.h>
 #include <holes3d/core/spatial_order.h>
 
-#include <holes3d/internal/clamped_index.h>
-
 #include "boundary_loops.h"
 #include "boundary_points.h"
 #include "cycle_attachment.h"
@@ -23,7 +21,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -203,10 +200,7 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
     detection.open_chains = std::move(found.open_chains);
     // The notches the grouping and the attachment append below are loops' slivers, not borders.
     border_paths = detection.open_chains;
-    border_components = found.components;
-    border_minimum = internal::clamped_index(
-        std::ceil(options.open_chain_factor * double(found.minimum_loop_edges)),
-        std::numeric_limits<Point_id>::max());
+    border_minimum = found.open_border_minimum;
     detection.loops =
         internal::group_boundary_loops(found.loops, judge, points.size(), found.components,
                                        options.notch_fraction, detection.open_chains);
@@ -215,6 +209,7 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
                             detection.open_chains);
     broken_chains =
         internal::count_broken_chains(detection.open_chains, detection.loops, found.components);
+    border_components = std::move(found.components);
   }
 
   if (!detection.loops.empty() && !clock.start("classification", 0.97))
