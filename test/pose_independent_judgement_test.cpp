@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <set>
 #include <vector>
 
@@ -136,5 +137,28 @@ TEST_CASE("pose-independent judgement: a torus scanned 45 or 55 degrees off its 
     opening.hole_plane = Hole_plane::opening;
     const Detection before = detect_holes_in_coordinates(scene.points, opening);
     CHECK(loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::surface);
+  }
+}
+
+TEST_CASE("pose-independent judgement: a torus scanned along scan lines off its axis has one "
+          "hole, not a second one over its top",
+          "[judgement]")
+{
+  // Tilted, the shortest way round the hole runs over the torus's top, outside the rim: a
+  // rimless 1-cycle whose empty circle is the hole's own. Before, it was a second physical loop
+  // in half of these scans.
+  for (std::uint64_t seed : {1, 2, 3}) {
+    for (double view_angle : {45.0, 50.0}) {
+      CAPTURE(seed, view_angle);
+      Scene_options options;
+      options.seed = seed;
+      options.sampling = Scene_sampling::scanlines;
+      options.view_angle = view_angle;
+      const Scene scene = generate_scene(Scene_kind::torus_scan, options);
+      const Detection detection = detect_holes_in_coordinates(scene.points);
+      CHECK(count_type(detection, Loop_type::physical) == 1);
+      CHECK(count_type(detection, Loop_type::outer) == 1);
+      CHECK(loop_on_rim(detection, scene, Loop_type::physical).type == Loop_type::physical);
+    }
   }
 }

@@ -3,8 +3,10 @@
 #include <holes3d/internal/plane_projection.h>
 #include <holes3d/internal/winding.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace holes3d::internal {
 
@@ -48,6 +50,19 @@ std::int32_t loop_of_cycle(const Topological_boundary& cycle,
         winds_around_axis(cycle.minimal, loops[h].search->vertices, points, margin))
       match = static_cast<std::int32_t>(h);
   return match;
+}
+
+/// Whether `cycle` winds once around the axis of one of the holes, however far out it runs: a
+/// rimless cycle that does takes its empty circle from that hole (the shortest way round a
+/// tilted torus's hole runs over its top, outside the rim), it is no hole of its own.
+bool winds_around_a_hole(const std::vector<Point_id>& cycle,
+                         const std::vector<Detected_loop>& loops, const Point_coordinates& points)
+{
+  return std::any_of(loops.begin(), loops.end(), [&](const Detected_loop& loop) {
+    return loop.is_hole() && loop.search &&
+           winds_around_axis(cycle, loop.search->vertices, points,
+                             std::numeric_limits<double>::infinity());
+  });
 }
 
 } // namespace
@@ -119,7 +134,8 @@ void attach_cycles(std::vector<Detected_loop>& loops,
       continue;
     hole.rimless = 2 * count_candidates(cycle.constricted, candidates) < cycle.constricted.size();
     if (hole.rimless &&
-        hole.minimal->metrics.empty_radius < options.rimless_min_radius_factor * spacing_here)
+        (hole.minimal->metrics.empty_radius < options.rimless_min_radius_factor * spacing_here ||
+         winds_around_a_hole(cycle.minimal, loops, points)))
       continue;
     if (!hole.rimless && is_border_notch(cycle.constricted, components, options.notch_fraction)) {
       notches.push_back(cycle.constricted);

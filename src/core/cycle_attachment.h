@@ -21,8 +21,9 @@ namespace holes3d::internal {
 /// the border and gives nothing. A cycle no loop takes is a hole when it surrounds a gap (the
 /// judge) and either most of its constricted cycle's vertices are candidates (a rim the graph
 /// did not close) or, rimless, its empty radius reaches rimless_min_radius_factor local
-/// spacings (thesis Fig. 3-6). A hole with a rim that is a notch of a longer border
-/// (is_border_notch) is none: its constricted cycle is appended to `notches`.
+/// spacings (thesis Fig. 3-6) and it winds around no hole (whose empty circle it would be). A hole
+/// with a rim that is a notch of a longer border (is_border_notch) is none: its constricted cycle
+/// is appended to `notches`.
 void attach_cycles(std::vector<Detected_loop>& loops,
                    const std::vector<Topological_boundary>& cycles, const Point_coordinates& points,
                    const Neighborhood_graph& graph, const Boundary_candidates& candidates,
