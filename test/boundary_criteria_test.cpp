@@ -172,6 +172,64 @@ TEST_CASE("estimate_normals: planes and spheres, sign fixed, parallel identical"
   CHECK_THROWS_AS(estimate_normals(plane, sphere_neighborhood.graph), std::invalid_argument);
 }
 
+TEST_CASE("refine_normals_by_quadric: the normal at a border on a curved silhouette", "[criteria]")
+{
+  // A quarter of a unit cylinder, theta in [0, pi/2], its border on the silhouette theta = pi/2
+  // (seen along x) whose true normal is (0, 1, 0): the plane of the one-sided neighbourhood
+  // tilts towards the inside, the quadric's normal is the surface's at the point.
+  const double step = 0.04;
+  Point_coordinates points;
+  std::vector<Point_id> border;
+  for (int i = 0; i <= 39; ++i)
+    for (int j = -15; j <= 15; ++j) {
+      const double theta = test::pi / 2 - i * step;
+      if (i == 0 && std::abs(j) <= 5)
+        border.push_back(static_cast<Point_id>(points.size()));
+      points.push_back({std::cos(theta), std::sin(theta), j * step});
+    }
+  const Neighborhood neighborhood = build_neighborhood(points, {});
+  const Normal_vectors estimated = estimate_normals(points, neighborhood.graph);
+  Normal_vectors refined = estimated;
+  refine_normals_by_quadric(points, neighborhood.graph, border, refined);
+  const Vector_3 truth = {0, 1, 0};
+  for (Point_id p : border) {
+    CAPTURE(p);
+    CHECK(std::abs(dot(estimated[p], truth)) < std::cos(3 * test::pi / 180));
+    CHECK(std::abs(dot(refined[p], truth)) > std::cos(0.3 * test::pi / 180));
+    CHECK(dot(refined[p], estimated[p]) > 0); // the sign kept
+    CHECK(dot(refined[p], refined[p]) == Approx(1));
+  }
+  for (std::size_t p = 0; p < points.size(); ++p)
+    if (std::find(border.begin(), border.end(), p) == border.end())
+      CHECK(refined[p] == estimated[p]); // only the ids given
+
+  // A noisy plane: the quadric explains no more than noise would, the plane's normals stay.
+  Point_coordinates noisy = plane_with_hole();
+  for (std::size_t p = 0; p < noisy.size(); ++p)
+    noisy[p][2] = 0.05 * std::sin(12.9898 * static_cast<double>(p) * 78.233);
+  const Neighborhood noisy_neighborhood = build_neighborhood(noisy, {});
+  const Normal_vectors noisy_normals = estimate_normals(noisy, noisy_neighborhood.graph);
+  Normal_vectors noisy_refined = noisy_normals;
+  std::vector<Point_id> all(noisy.size());
+  for (std::size_t p = 0; p < all.size(); ++p)
+    all[p] = static_cast<Point_id>(p);
+  refine_normals_by_quadric(noisy, noisy_neighborhood.graph, all, noisy_refined);
+  std::size_t changed = 0;
+  for (std::size_t p = 0; p < noisy.size(); ++p)
+    changed += noisy_refined[p] != noisy_normals[p];
+  CHECK(changed * 50 < noisy.size());
+
+  // Fewer than 7 neighbours: kept; bad input refused.
+  Normal_vectors lone = {{0, 0, 1}, {0, 0, 1}};
+  refine_normals_by_quadric({{0, 0, 0}, {1, 0, 0}}, star_graph(2), {0, 1}, lone);
+  CHECK(lone == Normal_vectors{{0, 0, 1}, {0, 0, 1}});
+  CHECK_THROWS_AS(refine_normals_by_quadric(points, neighborhood.graph,
+                                            {static_cast<Point_id>(points.size())}, refined),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(refine_normals_by_quadric(points, noisy_neighborhood.graph, border, refined),
+                  std::invalid_argument);
+}
+
 TEST_CASE("compute_boundary_criteria: centre of a full disc has no gap and no offset", "[criteria]")
 {
   // A regular ring: every gap is the uniform gap.

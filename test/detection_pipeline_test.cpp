@@ -719,6 +719,7 @@ TEST_CASE("option choices: each option's table names every value once, its defau
   check(Option_choices<holes3d::Surface_rule>::all, defaults.hole_classification.surface_rule);
   check(Option_choices<holes3d::Hole_plane>::all, defaults.hole_plane);
   check(Option_choices<holes3d::Patch_rule>::all, defaults.patch_rule);
+  check(Option_choices<holes3d::Rim_normals>::all, defaults.rim_normals);
   check(Option_choices<holes3d::Chain_rule>::all, defaults.chain_rule);
   check(Option_choices<holes3d::Reduction>::all, defaults.reduction);
   check(Option_choices<holes3d::Shape_kernel_width>::all, defaults.criteria.shape_kernel_width);

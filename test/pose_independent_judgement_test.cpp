@@ -162,3 +162,30 @@ TEST_CASE("pose-independent judgement: a torus scanned along scan lines off its 
     }
   }
 }
+
+TEST_CASE("pose-independent judgement: a torus scanned along its axis has a physical hole with "
+          "the rim's quadric normals",
+          "[judgement]")
+{
+  // The hole's rim lies on the inner silhouette, whose normals are orthogonal to the axis; the
+  // plane of a rim point's one-sided neighbourhood tilts 70 degrees from it, not 90, and the
+  // dot array then finds no orthogonal chain (Rim_normals::plane, the thesis).
+  std::size_t surface_by_plane = 0;
+  for (std::uint64_t seed : {3, 5, 6}) {
+    CAPTURE(seed);
+    Scene_options options;
+    options.seed = seed;
+    options.sampling = Scene_sampling::scanlines;
+    options.view_angle = 0;
+    const Scene scene = generate_scene(Scene_kind::torus_scan, options);
+    const Detection detection = detect_holes_in_coordinates(scene.points);
+    CHECK(loop_on_rim(detection, scene, Loop_type::physical).type == Loop_type::physical);
+    CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
+
+    Detection_options plane;
+    plane.rim_normals = Rim_normals::plane;
+    const Detection before = detect_holes_in_coordinates(scene.points, plane);
+    surface_by_plane += loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::surface;
+  }
+  CHECK(surface_by_plane == 3);
+}

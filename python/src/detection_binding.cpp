@@ -97,8 +97,9 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
                             std::optional<double> radius, std::optional<long long> k,
                             std::optional<double> threshold, const std::string& method,
                             const std::string& boundary, const std::string& surface_rule,
-                            const std::string& hole_plane, const std::string& patch_rule,
-                            const std::string& chain_rule, std::optional<double> notch_fraction,
+                            const std::string& hole_plane, const std::string& rim_normals,
+                            const std::string& patch_rule, const std::string& chain_rule,
+                            std::optional<double> notch_fraction,
                             std::optional<double> rim_band_factor,
                             std::optional<double> structured_sampling_irregularity,
                             std::optional<double> structured_link_threshold,
@@ -117,6 +118,7 @@ Python_detection run_detect(py::object points_object, py::object normals_object,
   options.hole_classification.surface_rule =
       parse_choice<Surface_rule>("surface_rule", surface_rule);
   options.hole_plane = parse_choice<Hole_plane>("hole_plane", hole_plane);
+  options.rim_normals = parse_choice<Rim_normals>("rim_normals", rim_normals);
   options.patch_rule = parse_choice<Patch_rule>("patch_rule", patch_rule);
   options.chain_rule = parse_choice<Chain_rule>("chain_rule", chain_rule);
   if (notch_fraction)
@@ -175,6 +177,9 @@ Parameters
                 are all orthogonal to, when the loop encloses area seen along it; else as
                 "opening"), "opening" (its tightest 1-cycle) or "boundary" (the reported
                 boundary's own).
+  rim_normals   the normals the dot array takes at a loop's vertices when they are estimated:
+                "quadric" (a least-squares quadric's at the point, where it fits significantly
+                better than a plane) or "plane" (the PCA normals, as in the thesis).
   patch_rule    which points cover a loop when telling an outer border from a hole:
                 "projection" (every point of the patch projecting inside it) or "facing"
                 (those near the loop whose normal faces along the loop's normal).
@@ -515,6 +520,7 @@ void bind_detection(py::module_& m)
         py::arg("boundary") = choice_name(defaults.boundary),
         py::arg("surface_rule") = choice_name(defaults.hole_classification.surface_rule),
         py::arg("hole_plane") = choice_name(defaults.hole_plane),
+        py::arg("rim_normals") = choice_name(defaults.rim_normals),
         py::arg("patch_rule") = choice_name(defaults.patch_rule),
         py::arg("chain_rule") = choice_name(defaults.chain_rule),
         py::arg("notch_fraction") = py::none(), py::arg("rim_band_factor") = py::none(),

@@ -103,6 +103,7 @@ def test_normals_are_checked(plane):
     (dict(boundary="best"), "boundary: must be one of tightest, minimal, search, constricted"),
     (dict(surface_rule="x"), "surface_rule: must be one of not_physical, parallel_chain"),
     (dict(hole_plane="x"), "hole_plane: must be one of sight, opening, boundary"),
+    (dict(rim_normals="x"), "rim_normals: must be one of quadric, plane"),
     (dict(patch_rule="x"), "patch_rule: must be one of facing, projection"),
     (dict(chain_rule="x"), "chain_rule: must be one of chain_cover, longest_path"),
     (dict(notch_fraction=2.0), "notch_fraction must be in \\[0, 1\\]"),

@@ -90,6 +90,13 @@ CLI::App* add_detect_command(CLI::App& app, Detect_arguments& arguments)
                    "reported boundary's own, as in the thesis) (default: sight)")
       ->type_name(choice_names<Hole_plane>("|"));
   detect
+      ->add_option("--rim-normals", arguments.rim_normals,
+                   "Which normals the classification takes at a loop's vertices when they are "
+                   "estimated: quadric (the normal at the point of a least-squares quadric, "
+                   "where it fits significantly better than a plane: a border on a curved "
+                   "silhouette) or plane (the PCA normals, as in the thesis) (default: quadric)")
+      ->type_name(choice_names<Rim_normals>("|"));
+  detect
       ->add_option("--patch-rule", arguments.patch_rule,
                    "Which points cover a loop when telling an outer border from a hole: facing "
                    "(those near the loop whose normal faces along the loop's normal; the only "
@@ -166,6 +173,8 @@ void run_detect_command(const Detect_arguments& arguments)
         parse_option_choice<Surface_rule>("--surface-rule", arguments.surface_rule);
   if (!arguments.hole_plane.empty())
     options.hole_plane = parse_option_choice<Hole_plane>("--hole-plane", arguments.hole_plane);
+  if (!arguments.rim_normals.empty())
+    options.rim_normals = parse_option_choice<Rim_normals>("--rim-normals", arguments.rim_normals);
   if (!arguments.chain_rule.empty())
     options.chain_rule = parse_option_choice<Chain_rule>("--chain-rule", arguments.chain_rule);
   if (!arguments.notch_fraction.empty())

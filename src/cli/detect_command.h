@@ -20,6 +20,7 @@ struct Detect_arguments
   std::string boundary;
   std::string surface_rule;
   std::string hole_plane;
+  std::string rim_normals;
   std::string chain_rule;
   std::string notch_fraction;
   std::string rim_band;

@@ -41,6 +41,7 @@ Json options_json(const Detection_options& options)
       {"angle_degrees", options.hole_classification.angle_degrees},
       {"chain_fraction", options.hole_classification.chain_fraction}};
   json["hole_plane"] = to_string(options.hole_plane);
+  json["rim_normals"] = to_string(options.rim_normals);
   json["patch_rule"] = to_string(options.patch_rule);
   json["outer_occupancy"] = options.outer_occupancy;
   json["min_hole_radius_factor"] = options.min_hole_radius_factor;

@@ -27,6 +27,10 @@ const char* to_string(Chain_rule rule)
 {
   return choice_name(rule);
 }
+const char* to_string(Rim_normals normals)
+{
+  return choice_name(normals);
+}
 
 void check_detection_options(const Detection_options& options, const char* function)
 {

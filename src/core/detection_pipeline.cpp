@@ -215,8 +215,8 @@ Detection detect(const Point_coordinates& points, Nearest_neighbors* nearest,
   if (!detection.loops.empty() && !clock.start("classification", 0.97))
     return cancelled(detection, clock);
   judge.judge_sole_borders(detection.loops);
-  internal::classify_loops(detection.loops, points, per_point.normals, per_point.candidates,
-                           options, judge);
+  internal::classify_loops(detection.loops, points, per_point.normals, normals == nullptr,
+                           per_point.candidates, options, judge);
   internal::order_loops(detection.loops, order);
   detection.open_outer_borders =
       internal::open_outer_borders(border_paths, detection.loops, points, neighborhood.graph,

@@ -91,17 +91,31 @@ const std::vector<Point_id>* opening_of(const Detected_loop& loop, const Point_c
 } // namespace
 
 void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& points,
-                    const Normal_vectors& normals, const Boundary_candidates& candidates,
-                    const Detection_options& options, Loop_judge& judge)
+                    const Normal_vectors& normals, bool normals_estimated,
+                    const Boundary_candidates& candidates, const Detection_options& options,
+                    Loop_judge& judge)
 {
-  for (Detected_loop& loop : loops) {
+  for (Detected_loop& loop : loops)
     loop.chosen = choose(loop, options.boundary, candidates);
+  std::optional<Normal_vectors> refined;
+  if (normals_estimated && options.rim_normals == Rim_normals::quadric) {
+    std::vector<Point_id> vertices;
+    for (const Detected_loop& loop : loops)
+      vertices.insert(vertices.end(), loop.boundary().vertices.begin(),
+                      loop.boundary().vertices.end());
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    refined = normals;
+    refine_normals_by_quadric(points, judge.graph(), vertices, *refined);
+  }
+  const Normal_vectors& rim_normals = refined ? *refined : normals;
+  for (Detected_loop& loop : loops) {
     const std::vector<Point_id>& boundary = loop.boundary().vertices;
     const std::optional<Vector_3> sight =
         options.hole_plane == Hole_plane::sight ? judge.sight(boundary) : std::nullopt;
     loop.classification =
-        sight ? classify_hole(normals, boundary, *sight, options.hole_classification)
-              : classify_hole(points, normals, boundary, options.hole_classification,
+        sight ? classify_hole(rim_normals, boundary, *sight, options.hole_classification)
+              : classify_hole(points, rim_normals, boundary, options.hole_classification,
                               options.hole_plane != Hole_plane::boundary
                                   ? opening_of(loop, points, judge.axis_margin())
                                   : nullptr);

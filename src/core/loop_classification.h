@@ -19,11 +19,14 @@ namespace holes3d::internal {
 /// border; a closed cycle through data is not), else the first closed one of search, minimal and
 /// constricted, else the first it has), its classification and, unless it is an outer border,
 /// its type: physical for a rimless hole (surrounded by surface by definition), else the
-/// classification's. `judge` gives the axis a hole is seen through (Hole_plane::sight) and how far
+/// classification's, its dots taken against the normals given, or with estimated normals
+/// (`normals_estimated`) and Rim_normals::quadric against the quadric's at the boundary's
+/// vertices. `judge` gives the axis a hole is seen through (Hole_plane::sight) and how far
 /// an opening may stray from the boundary's axis (Hole_plane::opening).
 void classify_loops(std::vector<Detected_loop>& loops, const Point_coordinates& points,
-                    const Normal_vectors& normals, const Boundary_candidates& candidates,
-                    const Detection_options& options, Loop_judge& judge);
+                    const Normal_vectors& normals, bool normals_estimated,
+                    const Boundary_candidates& candidates, const Detection_options& options,
+                    Loop_judge& judge);
 
 } // namespace holes3d::internal
 

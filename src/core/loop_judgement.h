@@ -56,6 +56,9 @@ public:
   /// it, so what covers its projection is the surface's own cap (a cup's bottom, however deep).
   void judge_sole_borders(std::vector<Detected_loop>& loops);
 
+  /// The neighbourhood graph the loops are measured in.
+  const Neighborhood_graph& graph() const { return graph_; }
+
   /// 2 x the average spacing: how far a through-hole's 1-cycles may stray from its loop's axis.
   double axis_margin() const { return 2 * spacing_; }
 

@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -14,6 +16,9 @@
 namespace holes3d {
 
 namespace {
+
+/// The F statistic above which refine_normals_by_quadric takes the quadric's normal.
+constexpr double quadric_significance = 10;
 
 using internal::cross;
 using internal::Vector_3;
@@ -88,6 +93,67 @@ Normal_vectors estimate_normals(const Point_coordinates& points, const Neighborh
     normals[p] = pca_normal(points, id, graph.neighbors(id));
   });
   return normals;
+}
+
+void refine_normals_by_quadric(const Point_coordinates& points, const Neighborhood_graph& graph,
+                               const std::vector<Point_id>& ids, Normal_vectors& normals)
+{
+  if (graph.number_of_points() != points.size() || normals.size() != points.size())
+    throw std::invalid_argument("refine_normals_by_quadric: " + std::to_string(points.size()) +
+                                " points, " + std::to_string(graph.number_of_points()) +
+                                " graph points, " + std::to_string(normals.size()) + " normals");
+  for (Point_id p : ids) {
+    if (p >= points.size())
+      throw std::invalid_argument("refine_normals_by_quadric: " + std::to_string(p) +
+                                  " is not a point id");
+    const Id_range<Point_id> neighbors = graph.neighbors(p);
+    if (neighbors.size() < 7) // the F-test needs a residual degree of freedom
+      continue;
+    const Tangent_frame frame = make_tangent_frame(normals[p]);
+    // Rows (x^2, xy, y^2, x, y, 1) and heights z of the neighbours relative to p; p itself
+    // adds the row (0, 0, 0, 0, 0, 1) with height 0.
+    Eigen::MatrixXd rows(neighbors.size() + 1, 6);
+    Eigen::VectorXd heights(neighbors.size() + 1);
+    rows.row(0) << 0, 0, 0, 0, 0, 1;
+    heights[0] = 0;
+    // In units of the farthest neighbour: the columns' scales stay comparable for the rank.
+    double reach = 0;
+    for (Point_id q : neighbors)
+      reach = std::max(reach, internal::distance(points[q], points[p]));
+    if (!(reach > 0))
+      continue;
+    Eigen::Index row = 1;
+    for (Point_id q : neighbors) {
+      const Vector_3 d = {(points[q][0] - points[p][0]) / reach,
+                          (points[q][1] - points[p][1]) / reach,
+                          (points[q][2] - points[p][2]) / reach};
+      const double x = internal::dot(d, frame.u);
+      const double y = internal::dot(d, frame.v);
+      rows.row(row) << x * x, x * y, y * y, x, y, 1;
+      heights[row++] = internal::dot(d, frame.normal);
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> fit(rows);
+    if (fit.rank() < 6)
+      continue;
+    const Eigen::VectorXd c = fit.solve(heights);
+    // The F-test of the nested fits: the quadric is taken where its curvature explains the
+    // heights beyond what noise about a plane would (F above 10 is the 0.1 % level for about
+    // 20 neighbours); on a noisy flat or gently curved patch its normal is the noisier one.
+    const Eigen::MatrixXd plane_rows = rows.rightCols(3);
+    const Eigen::VectorXd plane = plane_rows.colPivHouseholderQr().solve(heights);
+    const double plane_residual = (plane_rows * plane - heights).squaredNorm();
+    const double quadric_residual = (rows * c - heights).squaredNorm();
+    const double degrees = static_cast<double>(rows.rows() - 6);
+    if (!(3 * quadric_residual * quadric_significance <
+          degrees * (plane_residual - quadric_residual)))
+      continue;
+    Vector_3 normal;
+    for (std::size_t i = 0; i < 3; ++i)
+      normal[i] = frame.normal[i] - c[3] * frame.u[i] - c[4] * frame.v[i];
+    const double length = norm(normal);
+    if (std::isfinite(length) && length > 0)
+      normals[p] = scaled(normal, 1 / length);
+  }
 }
 
 } // namespace holes3d

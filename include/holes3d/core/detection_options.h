@@ -69,6 +69,18 @@ enum class Chain_rule {
   longest_path
 };
 
+/// Which normals the classification's dot array takes at a loop's vertices, when the normals
+/// are estimated (a caller's normals are taken as they are).
+enum class Rim_normals {
+  /// The normal at the point of a least-squares quadric over its neighbourhood
+  /// (refine_normals_by_quadric) where the quadric fits significantly better than a plane: at a
+  /// border on a curved silhouette the plane of the one-sided neighbourhood tilts towards the
+  /// surface inside (a torus's hole seen along its axis: 70 degrees from the axis, not 90).
+  quadric,
+  /// The estimated (PCA) normals, as in the thesis.
+  plane
+};
+
 /// The option's name, as the command line and report.json spell it ("combined", ...).
 const char* to_string(Detection_method method);
 /// The option's name ("tightest", "minimal", "search", "constricted").
@@ -79,6 +91,8 @@ const char* to_string(Hole_plane plane);
 const char* to_string(Chain_rule rule);
 /// The option's name ("projection", "facing").
 const char* to_string(Patch_rule rule);
+/// The option's name ("quadric", "plane").
+const char* to_string(Rim_normals normals);
 
 /// The options of the whole detection. Defaults differ from ALGORITHMS.md sections 0 and 4
 /// where the data say so (doc/design.md, figures in doc/benchmarks.md): k = 24 and Gaussian
@@ -103,6 +117,8 @@ struct Detection_options
   Hole_classification_options hole_classification;
   /// Whose plane is a hole's plane in the classification.
   Hole_plane hole_plane = Hole_plane::sight;
+  /// Which normals the classification takes at the loops' vertices.
+  Rim_normals rim_normals = Rim_normals::quadric;
   /// Which points of the patch a loop bounds count in its occupancy and empty circle. `facing`
   /// (bent tubes and thick plates seen at an angle); a loop that is the only border of its
   /// surface is judged by `projection` as well (Loop_judge::judge_sole_borders: a cup's rim).

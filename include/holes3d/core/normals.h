@@ -39,6 +39,18 @@ Tangent_frame make_tangent_frame(const std::array<double, 3>& normal);
 Normal_vectors estimate_normals(const Point_coordinates& points, const Neighborhood_graph& graph,
                                 Execution execution = Execution::sequential);
 
+/// Replaces normals[p] of each p in `ids` by the normal at p of the least-squares quadric
+/// z = a x^2 + b xy + c y^2 + d x + e y + f over p and its neighbours in `graph`, x, y, z taken
+/// in the frame of the normal given (unit; its sign is kept). A plane's normal is the mean
+/// orientation of the neighbourhood: where the neighbourhood is one-sided on a curved surface (a
+/// border on a silhouette), it tilts towards the surface inside by half the turn the
+/// neighbourhood spans; the quadric's normal is the surface's at the point itself. A normal is
+/// kept when p has fewer than 6 neighbours or they do not determine a quadric (collinear).
+/// \throws std::invalid_argument if graph.number_of_points() != points.size() or
+///         normals.size() != points.size(), or an id is not a point id.
+void refine_normals_by_quadric(const Point_coordinates& points, const Neighborhood_graph& graph,
+                               const std::vector<Point_id>& ids, Normal_vectors& normals);
+
 } // namespace holes3d
 
 #endif // HOLES3D_CORE_NORMALS_H

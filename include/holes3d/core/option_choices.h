@@ -90,6 +90,15 @@ struct Option_choices<Chain_rule>
       {{Chain_rule::chain_cover, "chain_cover"}, {Chain_rule::longest_path, "longest_path"}}};
 };
 
+/// The choices of Rim_normals.
+template <>
+struct Option_choices<Rim_normals>
+{
+  /// Every choice.
+  static constexpr std::array<Option_choice<Rim_normals>, 2> all = {
+      {{Rim_normals::quadric, "quadric"}, {Rim_normals::plane, "plane"}}};
+};
+
 /// The choices of Reduction.
 template <>
 struct Option_choices<Reduction>
