@@ -104,6 +104,26 @@ TEST_CASE("pose-independent judgement: a bore through a thick plate scanned at 2
   CHECK(loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::outer);
 }
 
+TEST_CASE("pose-independent judgement: a bore four radii deep scanned 10-20 degrees off is a "
+          "physical hole against the plate's normal",
+          "[judgement]")
+{
+  // The loop runs round the top on one side and down the walls: the rim's normals share no
+  // orthogonal direction, and the wall holds 40 % of the surround, too much for the
+  // concentration test (0.58 against 0.6); face and wall together are the surround.
+  for (double view_angle : {10.0, 20.0}) {
+    CAPTURE(view_angle);
+    Scene_options options;
+    options.thickness = 0.6;
+    options.view_angle = view_angle;
+    const Scene scene = generate_scene(Scene_kind::plate_drilled_scan, options);
+    const Detection detection = detect_holes_in_coordinates(scene.points);
+    const Detected_loop& bore = loop_on_rim(detection, scene, Loop_type::physical);
+    CHECK(bore.type == Loop_type::physical);
+    CHECK(std::abs(bore.classification.hole_normal[2]) > 0.95);
+  }
+}
+
 TEST_CASE("pose-independent judgement: a drilled plate scanned at 35 degrees has a physical "
           "bore against the plate's normal",
           "[judgement]")

@@ -17,6 +17,10 @@ constexpr double min_area_cosine = 0.15;
 constexpr double min_turn = 0.25;
 constexpr double surround_radii = 2;
 constexpr double min_concentration = 0.6;
+// A face and the wall of a bore through it: most of the surround parallel or orthogonal to h,
+// the face the larger part.
+constexpr double min_face = 0.5;
+constexpr double min_face_or_wall = 0.9;
 
 Eigen::Vector3d eigen(const std::array<double, 3>& v)
 {
@@ -37,6 +41,22 @@ Vector_3 to_vector(const Eigen::Vector3d& v)
 {
   const Eigen::Vector3d u = v.normalized();
   return {u(0), u(1), u(2)};
+}
+
+/// Whether each of at least min_face_or_wall of the normals of `ids` is within `angle` (radians)
+/// of `axis` or of its orthogonal plane, and at least min_face of them of `axis`.
+bool face_and_wall(const Normal_vectors& normals, const std::vector<Point_id>& ids,
+                   const Eigen::Vector3d& axis, double angle)
+{
+  std::size_t face = 0;
+  std::size_t wall = 0;
+  for (Point_id p : ids) {
+    const double cosine = std::abs(eigen(normals[p]).normalized().dot(axis));
+    face += cosine > std::cos(angle);
+    wall += cosine < std::sin(angle);
+  }
+  const double n = double(ids.size());
+  return double(face) >= min_face * n && double(face + wall) >= min_face_or_wall * n;
 }
 
 /// The points within `radius` of `centre` reached from `loop` through such points.
@@ -93,8 +113,10 @@ std::optional<Vector_3> hole_axis(const Point_coordinates& points, const Neighbo
   const std::vector<Point_id> around =
       surface_around(points, graph, loop, centroid, surround_radii * radius, marks);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> surface(unit_scatter(normals, around));
-  if (surface.eigenvalues()(2) >= min_concentration * double(around.size()))
-    return to_vector(surface.eigenvectors().col(2));
+  const Eigen::Vector3d face = surface.eigenvectors().col(2);
+  if (surface.eigenvalues()(2) >= min_concentration * double(around.size()) ||
+      face_and_wall(normals, around, face, orthogonal_angle * std::acos(-1.0) / 180))
+    return to_vector(face);
   return std::nullopt;
 }
 

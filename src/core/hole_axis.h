@@ -26,9 +26,11 @@ namespace holes3d::internal {
 ///    are orthogonal to every direction in its plane, along which it encloses nothing.
 /// 2. else the normal of the surface around the loop (the points within 2 loop radii of its
 ///    centroid, reached through `graph`), when their normals concentrate on one direction
-///    (its eigenvalue holds 60 % of their scatter; a tube's wall, 50 %): a bore seen at an
-///    angle has its rim round
-///    the top on the near side and down the far wall, whose own plane tilts towards the wall.
+///    (its eigenvalue holds 60 % of their scatter; a tube's wall, 50 %), or when they are a
+///    face and a wall along its normal (at least 90 % of them within `orthogonal_angle` of
+///    that direction or of its orthogonal plane, at least half of the direction): a bore seen
+///    at an angle has its rim round the top on the near side and down the far wall, whose own
+///    plane tilts towards the wall; down a bore 4 radii deep the wall is 40 % of the surround.
 /// `marks` (clear) is left clear.
 std::optional<Vector_3> hole_axis(const Point_coordinates& points, const Neighborhood_graph& graph,
                                   const Normal_vectors& normals, const std::vector<Point_id>& loop,
