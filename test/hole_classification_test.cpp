@@ -15,7 +15,9 @@ TEST_CASE("classify_dot_array: the thesis' Figure 4-2 dot array is a physical ho
 {
   const std::vector<double> dots = {0.96, 0.74, 0.19, 0.18, 0.33, 0.00, 0.17, 0.27, 0.32,
                                     0.29, 0.25, 0.18, 0.38, 0.61, 0.85, 0.90, 0.45};
-  const Hole_classification c = classify_dot_array(dots);
+  Hole_classification_options thesis;
+  thesis.dot_median_window = 1;
+  const Hole_classification c = classify_dot_array(dots, thesis);
   CHECK(c.type == Loop_type::physical);
   // Values 3..12 (1-based) are below cos(70 degrees) = 0.342.
   CHECK(c.orthogonal.first == 2);
@@ -25,6 +27,35 @@ TEST_CASE("classify_dot_array: the thesis' Figure 4-2 dot array is a physical ho
   CHECK(c.parallel.first == 0);
   CHECK(c.parallel.length == 1);
   CHECK(c.dots == dots);
+  // The running median over 3 keeps the wall's run and drops the lone parallel point.
+  const Hole_classification smoothed = classify_dot_array(dots);
+  CHECK(smoothed.type == Loop_type::physical);
+  CHECK(smoothed.orthogonal.first == 2);
+  CHECK(smoothed.orthogonal.length == 10);
+  CHECK(smoothed.parallel.length == 0);
+  CHECK(smoothed.dots == dots);
+}
+
+TEST_CASE("classify_dot_array: single noisy normals do not break a wall's run", "[classification]")
+{
+  // 12 points of 40 on a wall (dots 0.1), every third of them noisy (0.5): runs of 2 in the
+  // dots (5 %), one run of 11 (27 %) in their running median.
+  std::vector<double> dots(40, 0.9);
+  for (std::size_t i = 10; i < 22; ++i)
+    dots[i] = (i - 10) % 3 == 2 ? 0.5 : 0.1;
+  Hole_classification_options thesis;
+  thesis.dot_median_window = 1;
+  CHECK(classify_dot_array(dots, thesis).type == Loop_type::surface);
+  const Hole_classification c = classify_dot_array(dots);
+  CHECK(c.type == Loop_type::physical);
+  CHECK(c.orthogonal.length == 11);
+  // A window wider than the loop: the dots as they are.
+  Hole_classification_options wide;
+  wide.dot_median_window = 41;
+  CHECK(classify_dot_array(dots, wide).orthogonal.length == 2);
+  Hole_classification_options even;
+  even.dot_median_window = 4;
+  CHECK_THROWS_AS(classify_dot_array(dots, even), std::invalid_argument);
 }
 
 TEST_CASE("longest_cyclic_chain: a run that wraps past the end joins the first", "[classification]")

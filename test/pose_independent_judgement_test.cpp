@@ -202,8 +202,9 @@ TEST_CASE("pose-independent judgement: a torus scanned along its axis has a phys
     CHECK(loop_on_rim(detection, scene, Loop_type::physical).type == Loop_type::physical);
     CHECK(loop_on_rim(detection, scene, Loop_type::outer).type == Loop_type::outer);
 
-    Detection_options plane;
+    Detection_options plane; // the thesis' normals and raw dots
     plane.rim_normals = Rim_normals::plane;
+    plane.hole_classification.dot_median_window = 1;
     const Detection before = detect_holes_in_coordinates(scene.points, plane);
     surface_by_plane += loop_on_rim(before, scene, Loop_type::physical).type == Loop_type::surface;
   }

@@ -39,7 +39,8 @@ Json options_json(const Detection_options& options)
   json["hole_classification"] = {
       {"surface_rule", to_string(options.hole_classification.surface_rule)},
       {"angle_degrees", options.hole_classification.angle_degrees},
-      {"chain_fraction", options.hole_classification.chain_fraction}};
+      {"chain_fraction", options.hole_classification.chain_fraction},
+      {"dot_median_window", options.hole_classification.dot_median_window}};
   json["hole_plane"] = to_string(options.hole_plane);
   json["rim_normals"] = to_string(options.rim_normals);
   json["patch_rule"] = to_string(options.patch_rule);

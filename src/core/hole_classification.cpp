@@ -4,7 +4,9 @@
 #include <holes3d/core/option_choices.h>
 #include <holes3d/internal/plane_projection.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -57,6 +59,30 @@ Dot_chain longest_cyclic_chain(const std::vector<bool>& flags)
   return best;
 }
 
+namespace {
+
+/// The median of each value and the (window - 1) / 2 on either side of it, cyclically; the
+/// values themselves when there are fewer than `window`.
+std::vector<double> cyclic_running_median(const std::vector<double>& values, std::size_t window)
+{
+  const std::size_t n = values.size();
+  if (window <= 1 || n < window)
+    return values;
+  const std::size_t half = window / 2;
+  std::vector<double> medians(n);
+  std::vector<double> around(window);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < window; ++j)
+      around[j] = values[(i + n - half + j) % n];
+    std::nth_element(around.begin(), around.begin() + static_cast<std::ptrdiff_t>(half),
+                     around.end());
+    medians[i] = around[half];
+  }
+  return medians;
+}
+
+} // namespace
+
 Hole_classification classify_dot_array(const std::vector<double>& dots,
                                        const Hole_classification_options& options)
 {
@@ -66,17 +92,22 @@ Hole_classification classify_dot_array(const std::vector<double>& dots,
   if (!(options.chain_fraction > 0 && options.chain_fraction <= 1))
     throw std::invalid_argument("classify_dot_array: chain_fraction must be in (0, 1], got " +
                                 std::to_string(options.chain_fraction));
+  if (options.dot_median_window % 2 == 0)
+    throw std::invalid_argument("classify_dot_array: dot_median_window must be odd, got " +
+                                std::to_string(options.dot_median_window));
   constexpr double pi = 3.14159265358979323846;
   const double angle = options.angle_degrees * pi / 180;
   const double orthogonal_below = std::sin(angle); // cos(90 - angle)
   const double parallel_above = std::cos(angle);
-  std::vector<bool> orthogonal(dots.size()), parallel(dots.size());
-  for (std::size_t i = 0; i < dots.size(); ++i) {
+  for (std::size_t i = 0; i < dots.size(); ++i)
     if (!(dots[i] >= 0 && dots[i] <= 1))
       throw std::invalid_argument("classify_dot_array: dot " + std::to_string(i) + " is " +
                                   std::to_string(dots[i]) + ", not in [0, 1]");
-    orthogonal[i] = dots[i] < orthogonal_below;
-    parallel[i] = dots[i] > parallel_above;
+  const std::vector<double> smoothed = cyclic_running_median(dots, options.dot_median_window);
+  std::vector<bool> orthogonal(dots.size()), parallel(dots.size());
+  for (std::size_t i = 0; i < dots.size(); ++i) {
+    orthogonal[i] = smoothed[i] < orthogonal_below;
+    parallel[i] = smoothed[i] > parallel_above;
   }
   Hole_classification result;
   result.dots = dots;

@@ -43,6 +43,10 @@ struct Hole_classification_options
   double angle_degrees = 20;
   /// The longest chain must hold at least this fraction of the loop's points (the thesis' 25 %).
   double chain_fraction = 0.25;
+  /// The chains are taken on the running median of the dots over this many consecutive loop
+  /// points (cyclic; odd): one noisy normal does not break a wall's run. 1: the dots
+  /// themselves, as in the thesis.
+  std::size_t dot_median_window = 3;
 };
 
 /// A maximal run of consecutive loop points, cyclic: it may wrap past the last point.
@@ -79,9 +83,11 @@ struct Hole_classification
 Dot_chain longest_cyclic_chain(const std::vector<bool>& flags);
 
 /// Physical iff the longest orthogonal chain holds at least chain_fraction of the points;
-/// otherwise surface by `surface_rule`; otherwise unknown. hole_normal is left zero.
+/// otherwise surface by `surface_rule`; otherwise unknown. The chains are those of the running
+/// median of the dots (dot_median_window; a loop with fewer points takes its dots as they
+/// are); `dots` holds the dots given. hole_normal is left zero.
 /// \throws std::invalid_argument if a dot is not in [0, 1] or an option is out of range
-///         (angle in (0, 45], fraction in (0, 1]).
+///         (angle in (0, 45], fraction in (0, 1], window odd).
 Hole_classification classify_dot_array(const std::vector<double>& dots,
                                        const Hole_classification_options& options = {});
 
