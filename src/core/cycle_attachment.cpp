@@ -28,6 +28,15 @@ double fraction_near(const std::vector<Point_id>& cycle, const Neighborhood_grap
   return cycle.empty() ? 0 : double(near) / double(cycle.size());
 }
 
+/// Whether `loop` is a hole with a boundary-graph loop whose axis `cycle` winds once around
+/// without leaving its radius plus `margin` (winds_around_axis).
+bool winds_around_hole(const std::vector<Point_id>& cycle, const Detected_loop& loop,
+                       const Point_coordinates& points, double margin)
+{
+  return loop.is_hole() && loop.search &&
+         winds_around_axis(cycle, loop.search->vertices, points, margin);
+}
+
 /// The loop `cycle` belongs to, or no_loop.
 std::int32_t loop_of_cycle(const Topological_boundary& cycle,
                            const std::vector<Detected_loop>& loops,
@@ -46,8 +55,7 @@ std::int32_t loop_of_cycle(const Topological_boundary& cycle,
     }
   }
   for (std::size_t h = 0; h < loops.size() && match == no_loop; ++h)
-    if (loops[h].is_hole() && loops[h].search &&
-        winds_around_axis(cycle.minimal, loops[h].search->vertices, points, margin))
+    if (winds_around_hole(cycle.minimal, loops[h], points, margin))
       match = static_cast<std::int32_t>(h);
   return match;
 }
@@ -59,9 +67,7 @@ bool winds_around_a_hole(const std::vector<Point_id>& cycle,
                          const std::vector<Detected_loop>& loops, const Point_coordinates& points)
 {
   return std::any_of(loops.begin(), loops.end(), [&](const Detected_loop& loop) {
-    return loop.is_hole() && loop.search &&
-           winds_around_axis(cycle, loop.search->vertices, points,
-                             std::numeric_limits<double>::infinity());
+    return winds_around_hole(cycle, loop, points, std::numeric_limits<double>::infinity());
   });
 }
 

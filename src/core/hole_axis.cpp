@@ -48,12 +48,14 @@ Vector_3 to_vector(const Eigen::Vector3d& v)
 bool face_and_wall(const Normal_vectors& normals, const std::vector<Point_id>& ids,
                    const Eigen::Vector3d& axis, double angle)
 {
+  const double face_above = std::cos(angle);
+  const double wall_below = std::sin(angle);
   std::size_t face = 0;
   std::size_t wall = 0;
   for (Point_id p : ids) {
     const double cosine = std::abs(eigen(normals[p]).normalized().dot(axis));
-    face += cosine > std::cos(angle);
-    wall += cosine < std::sin(angle);
+    face += cosine > face_above;
+    wall += cosine < wall_below;
   }
   const double n = double(ids.size());
   return double(face) >= min_face * n && double(face + wall) >= min_face_or_wall * n;
@@ -90,7 +92,8 @@ std::optional<Vector_3> hole_axis(const Point_coordinates& points, const Neighbo
                                   const Normal_vectors& normals, const std::vector<Point_id>& loop,
                                   double orthogonal_angle, Point_marks& marks)
 {
-  const double max_mean_square = std::pow(std::sin(orthogonal_angle * std::acos(-1.0) / 180), 2);
+  const double angle = orthogonal_angle * std::acos(-1.0) / 180;
+  const double max_mean_square = std::pow(std::sin(angle), 2);
   const double m = double(loop.size());
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (Point_id p : loop)
@@ -115,7 +118,7 @@ std::optional<Vector_3> hole_axis(const Point_coordinates& points, const Neighbo
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> surface(unit_scatter(normals, around));
   const Eigen::Vector3d face = surface.eigenvectors().col(2);
   if (surface.eigenvalues()(2) >= min_concentration * double(around.size()) ||
-      face_and_wall(normals, around, face, orthogonal_angle * std::acos(-1.0) / 180))
+      face_and_wall(normals, around, face, angle))
     return to_vector(face);
   return std::nullopt;
 }

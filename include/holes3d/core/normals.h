@@ -41,11 +41,14 @@ Normal_vectors estimate_normals(const Point_coordinates& points, const Neighborh
 
 /// Replaces normals[p] of each p in `ids` by the normal at p of the least-squares quadric
 /// z = a x^2 + b xy + c y^2 + d x + e y + f over p and its neighbours in `graph`, x, y, z taken
-/// in the frame of the normal given (unit; its sign is kept). A plane's normal is the mean
-/// orientation of the neighbourhood: where the neighbourhood is one-sided on a curved surface (a
-/// border on a silhouette), it tilts towards the surface inside by half the turn the
-/// neighbourhood spans; the quadric's normal is the surface's at the point itself. A normal is
-/// kept when p has fewer than 6 neighbours or they do not determine a quadric (collinear).
+/// in the frame of the normal given (unit; its sign is kept), where the quadric fits
+/// significantly better than a plane: the F statistic of the nested fits (3 and m - 6 degrees of
+/// freedom, m the points fitted) above 10. A plane's normal is the mean orientation of the
+/// neighbourhood: where the neighbourhood is one-sided on a curved surface (a border on a
+/// silhouette), it tilts towards the surface inside by half the turn the neighbourhood spans;
+/// the quadric's normal is the surface's at the point itself. On a noisy flat patch the plane's
+/// is the steadier, and is kept. A normal is also kept when p has fewer than 7 neighbours or
+/// they do not determine a quadric (collinear).
 /// \throws std::invalid_argument if graph.number_of_points() != points.size() or
 ///         normals.size() != points.size(), or an id is not a point id.
 void refine_normals_by_quadric(const Point_coordinates& points, const Neighborhood_graph& graph,
